@@ -1,0 +1,41 @@
+# Synthetic dataset protocol (ground truth of the study).
+physics:
+  # Effective mass m [kg]: the paper does not give it. 1.0 kg is our documented choice.
+  mass: 1.0
+  # Initial state (delta, v, z).
+  initial_state: [0.0, 0.0, 0.0]
+  # Coulomb-cone violation is counted when |F_t| > mu*|F_n| + cone_epsilon [N].
+  cone_epsilon: 0.01
+forcing:
+  # F_ext(t) = offset + sum_i amplitude_i * sin(2*pi*frequency_i*t)   [N, Hz]
+  offset: 150.0
+  terms:
+    - {amplitude: 200.0, frequency: 0.3}
+    - {amplitude: 100.0, frequency: 0.8}
+    - {amplitude: 50.0, frequency: 1.5}
+time:
+  t_start: 0.0
+  t_end: 5.0
+  dt: 0.01            # 501 samples
+solver:
+  method: tsit5       # adaptive Tsit5 (5th order, embedded 4th), batched over materials, float64
+  rtol: 1.0e-8
+  atol: 1.0e-8
+  max_steps: 200000
+noise:
+  # Additive Gaussian noise on every measured state channel (delta, v, z).
+  # mode 'relative' (default): sigma_eff = sigma * std(channel) per material and channel.
+  # mode 'absolute' (paper's wording): sigma_eff = sigma in channel units; it swamps z (|z| <= v_s <= 0.015).
+  mode: relative
+  levels: [0.01, 0.02]
+  default: 0.01
+split:
+  train: 0.70
+  val: 0.15
+  test: 0.15
+  sparse_factor: 10   # sparse = every 10th training sample (of the shuffled training set)
+scope:
+  # interp: train/val/test drawn from [t_start, t_end]
+  # extrap: train/val drawn from [t_start, split_time]; test = all samples with t > split_time
+  split_time: 3.0
+seed: 0
