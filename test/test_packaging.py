@@ -1,0 +1,237 @@
+"""Packaging: a real colcon build of the package, `ros2 run` resolution and a live node, the CLI.
+
+Nothing here is mocked: colcon (colcon-ros + colcon-python-setup-py from the venv) builds the
+repository into a temporary workspace, the install tree is sourced with the `setup.sh` colcon
+generated, the estimator executable is resolved the way ros2run resolves it, started as a
+subprocess on the session's isolated DDS domain, seen in the ROS graph from a test node, and
+stopped with SIGINT.
+"""
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parent.parent
+PACKAGE = 'contact_estimator'
+EXECUTABLES = ('replay', 'estimator', 'trainer', 'recorder')
+SUBCOMMANDS = ('generate', 'train', 'study', 'replay', 'estimator', 'record', 'demo', 'bench')
+VENV_BIN = Path(sys.executable).parent
+
+
+def _tail(text, n=4000):
+    return text if len(text) <= n else '...' + text[-n:]
+
+
+def _without_repo_on_pythonpath(env):
+    """The session env minus the source tree on PYTHONPATH: installed code must stand alone."""
+    env = dict(env)
+    parts = [p for p in env.get('PYTHONPATH', '').split(os.pathsep)
+             if p and Path(p).resolve() != REPO]
+    env['PYTHONPATH'] = os.pathsep.join(parts)
+    if not parts:
+        env.pop('PYTHONPATH')
+    env.pop('AMENT_PREFIX_PATH', None)
+    env.pop('COLCON_PREFIX_PATH', None)
+    env.pop('CONTACT_ESTIMATOR_CONFIG_DIR', None)
+    return env
+
+
+@pytest.fixture(scope='session')
+def colcon_ws(tmp_path_factory):
+    """`colcon build` of the repository into a fresh temporary workspace (once per session)."""
+    colcon = VENV_BIN / 'colcon'
+    assert colcon.exists(), f'colcon not found next to {sys.executable}: run `make venv`'
+    ws = tmp_path_factory.mktemp('colcon_ws')
+    cmd = [str(colcon), '--log-base', str(ws / 'log'), 'build',
+           '--base-paths', str(REPO), '--packages-select', PACKAGE,
+           '--build-base', str(ws / 'build'), '--install-base', str(ws / 'install'),
+           '--event-handlers', 'console_direct+']
+    proc = subprocess.run(cmd, cwd=ws, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, (
+        f'colcon build failed (rc {proc.returncode}):\n{_tail(proc.stdout)}\n{_tail(proc.stderr)}')
+    return ws
+
+
+@pytest.fixture(scope='session')
+def installed_env(colcon_ws, ros_env):
+    """The session's isolated env after `. install/setup.sh` (what setup.bash does, in POSIX sh)."""
+    base = _without_repo_on_pythonpath(ros_env)
+    setup = colcon_ws / 'install' / 'setup.sh'
+    assert setup.is_file(), f'colcon did not generate {setup}'
+    proc = subprocess.run(['sh', '-c', '. "$1" && env -0', 'sh', str(setup)], env=base,
+                          capture_output=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr.decode(errors='replace')
+    env = dict(item.split('=', 1) for item in proc.stdout.decode().split('\0') if '=' in item)
+    # DDS isolation must survive sourcing the workspace.
+    for key in ('ROS_AUTOMATIC_DISCOVERY_RANGE', 'ROS_DOMAIN_ID'):
+        assert env.get(key) == ros_env[key], key
+    assert 'ROS_LOCALHOST_ONLY' not in env
+    return env
+
+
+def _installed_prefix(colcon_ws):
+    return colcon_ws / 'install' / PACKAGE
+
+
+def test_colcon_build_install_tree(colcon_ws):
+    prefix = _installed_prefix(colcon_ws)
+    for exe in EXECUTABLES:
+        path = prefix / 'lib' / PACKAGE / exe
+        assert path.is_file(), f'missing executable {path}'
+        assert os.access(path, os.X_OK), f'not executable: {path}'
+    marker = prefix / 'share' / 'ament_index' / 'resource_index' / 'packages' / PACKAGE
+    assert marker.is_file(), f'missing ament index marker {marker}'
+    share = prefix / 'share' / PACKAGE
+    assert (share / 'package.xml').read_bytes() == (REPO / 'package.xml').read_bytes()
+    # config/ and msg_bags/ are installed file by file, byte for byte, keeping sub-folders.
+    for folder in ('config', 'msg_bags'):
+        sources = sorted(p for p in (REPO / folder).rglob('*')
+                         if p.is_file() and '__pycache__' not in p.parts)
+        if folder == 'config':
+            assert any(p.name == 'dataset.yaml' for p in sources), 'config/dataset.yaml missing'
+        for src in sources:
+            rel = src.relative_to(REPO)
+            dst = share / rel
+            assert dst.is_file(), f'{rel} not installed under {share}'
+            assert dst.read_bytes() == src.read_bytes(), f'{dst} differs from {src}'
+    site = prefix / 'lib' / f'python{sys.version_info.major}.{sys.version_info.minor}' / 'site-packages'
+    for module in ('__init__.py', 'cli.py', 'config.py', 'ros_env.py', 'physics.py'):
+        assert (site / PACKAGE / module).is_file(), f'{module} not installed into {site}'
+
+
+def test_installed_tree_is_self_contained(colcon_ws, installed_env, tmp_path):
+    """From the sourced workspace (no source tree on the path), Python imports the installed copy
+    and finds config/ through the ament index, and the installed CLI runs."""
+    prefix = _installed_prefix(colcon_ws)
+    code = ('import contact_estimator, contact_estimator.config as c; '
+            'print(contact_estimator.__file__); print(c.config_dir())')
+    proc = subprocess.run([sys.executable, '-c', code], env=installed_env, cwd=tmp_path,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    module_file, config = proc.stdout.split()[-2:]
+    assert Path(module_file).resolve().is_relative_to(prefix.resolve()), module_file
+    assert Path(config).resolve() == (prefix / 'share' / PACKAGE / 'config').resolve(), config
+    cli = prefix / 'lib' / PACKAGE / 'contact-estimator'
+    proc = subprocess.run([str(cli), '--help'], env=installed_env, cwd=tmp_path,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    for sub in SUBCOMMANDS:
+        assert f'  {sub} ' in proc.stdout, f'{sub} missing from installed `contact-estimator --help`'
+
+
+def _ros2run_executable_path(package_name, executable_name, ament_prefix_path):
+    """What `ros2 run PKG EXE` executes (ros2pkg.api.get_executable_paths + ros2run's filter)."""
+    from ament_index_python.packages import get_package_prefix
+    saved = os.environ.get('AMENT_PREFIX_PATH')
+    os.environ['AMENT_PREFIX_PATH'] = ament_prefix_path
+    try:
+        prefix = get_package_prefix(package_name)
+    finally:
+        if saved is None:
+            os.environ.pop('AMENT_PREFIX_PATH', None)
+        else:
+            os.environ['AMENT_PREFIX_PATH'] = saved
+    base_path = os.path.join(prefix, 'lib', package_name)
+    executables = []
+    for dirpath, dirnames, filenames in os.walk(base_path):
+        dirnames[:] = sorted(d for d in dirnames if not d.startswith('.'))
+        for filename in sorted(filenames):
+            path = os.path.join(dirpath, filename)
+            if os.access(path, os.X_OK):
+                executables.append(path)
+    matches = [p for p in executables if os.path.basename(p) == executable_name]
+    assert len(matches) == 1, (f'ros2 run needs exactly one executable {executable_name!r} in '
+                               f'{base_path}, found {matches} among {executables}')
+    return prefix, matches[0]
+
+
+def _graph_has(node, name, namespace='/'):
+    return (name, namespace) in node.get_node_names_and_namespaces()
+
+
+def test_ros2_run_emulation_estimator_in_graph_and_sigint(colcon_ws, installed_env, rclpy_context,
+                                                         tmp_path):
+    """Emulates `ros2 run contact_estimator estimator` (ros2cli is not installable from PyPI)."""
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+
+    prefix, exe = _ros2run_executable_path(PACKAGE, 'estimator', installed_env['AMENT_PREFIX_PATH'])
+    assert Path(prefix).resolve() == _installed_prefix(colcon_ws).resolve()
+    probe_name = 'ros2run_probe_estimator'
+    log_path = tmp_path / 'estimator.log'
+    node = rclpy.create_node('packaging_graph_watcher', context=rclpy_context)
+    executor = SingleThreadedExecutor(context=rclpy_context)
+    executor.add_node(node)
+    with open(log_path, 'w+') as log:
+        proc = subprocess.Popen([exe, '--ros-args', '-r', f'__node:={probe_name}'],
+                                env=installed_env, cwd=tmp_path, stdout=log,
+                                stderr=subprocess.STDOUT)
+        try:
+            deadline = time.monotonic() + 45
+            seen = False
+            while time.monotonic() < deadline and proc.poll() is None:
+                executor.spin_once(timeout_sec=0.2)
+                if _graph_has(node, probe_name):
+                    seen = True
+                    break
+            if not seen:
+                log.flush()
+                pytest.fail(f'estimator node /{probe_name} not seen in the graph of domain '
+                            f'{installed_env["ROS_DOMAIN_ID"]} (process rc={proc.poll()}); '
+                            f'saw {node.get_node_names_and_namespaces()}; output:\n'
+                            f'{_tail(log_path.read_text())}')
+            time.sleep(0.5)  # let the node finish its start-up before interrupting it
+            assert proc.poll() is None, 'estimator exited on its own after joining the graph'
+            proc.send_signal(signal.SIGINT)
+            try:
+                rc = proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                pytest.fail('estimator did not exit within 20 s of SIGINT; output:\n'
+                            + _tail(log_path.read_text()))
+            output = log_path.read_text()
+            assert rc == 0, f'estimator exited with rc {rc} on SIGINT; output:\n{_tail(output)}'
+            assert 'Traceback' not in output, _tail(output)
+            # A clean shutdown leaves the graph (bounded wait for discovery to catch up).
+            deadline = time.monotonic() + 15
+            while time.monotonic() < deadline and _graph_has(node, probe_name):
+                executor.spin_once(timeout_sec=0.2)
+            assert not _graph_has(node, probe_name), 'estimator node still in the graph after exit'
+        finally:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait(timeout=10)
+            executor.shutdown()
+            node.destroy_node()
+
+
+def test_cli_help_and_every_subcommand_help(ros_env, tmp_path):
+    cli = VENV_BIN / 'contact-estimator'
+    assert cli.exists(), f'{cli} missing: run `make venv` (installs the package into .venv)'
+    top = subprocess.run([str(cli), '--help'], env=ros_env, cwd=tmp_path, capture_output=True,
+                         text=True, timeout=60)
+    assert top.returncode == 0, top.stderr
+    for sub in SUBCOMMANDS:
+        line = next((ln for ln in top.stdout.splitlines() if ln.strip().startswith(sub + ' ')), '')
+        assert line.split(None, 1)[1:], f'`{sub}` has no one-line description in --help'
+    # Every subcommand's own --help, started together (each imports its module in a fresh process).
+    procs = {sub: subprocess.Popen([str(cli), sub, '--help'], env=ros_env, cwd=tmp_path,
+                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             for sub in SUBCOMMANDS}
+    failures = []
+    for sub, proc in procs.items():
+        try:
+            out, err = proc.communicate(timeout=120)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            out, err = proc.communicate()
+            failures.append(f'{sub}: --help timed out')
+            continue
+        if proc.returncode != 0:
+            failures.append(f'{sub}: rc {proc.returncode}: {_tail(err.strip(), 600)}')
+        elif not out.strip() or out == top.stdout:
+            failures.append(f'{sub}: --help printed no help of its own')
+    assert not failures, 'subcommand --help failures:\n' + '\n'.join(failures)
