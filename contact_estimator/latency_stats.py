@@ -1,0 +1,92 @@
+"""Small ROS-free statistics the nodes report: windowed percentiles, rates, counters, running error."""
+import collections
+import time
+from typing import Dict, Iterable, Optional
+
+import numpy as np
+
+
+class Window:
+    """The last `size` samples of a quantity; percentiles over them."""
+
+    def __init__(self, size: int = 4096):
+        self._values = collections.deque(maxlen=int(size))
+        self.total = 0
+
+    def add(self, value: float) -> None:
+        self._values.append(float(value))
+        self.total += 1
+
+    def __len__(self) -> int:
+        return len(self._values)
+
+    def percentile(self, q: float) -> float:
+        if not self._values:
+            return float('nan')
+        return float(np.percentile(np.fromiter(self._values, float), q))
+
+    def percentiles(self, qs: Iterable[float] = (50, 99)) -> Dict[float, float]:
+        if not self._values:
+            return {q: float('nan') for q in qs}
+        arr = np.fromiter(self._values, float)
+        return {q: float(v) for q, v in zip(qs, np.percentile(arr, list(qs)))}
+
+
+class RateMeter:
+    """Events per second over a sliding time window (monotonic clock)."""
+
+    def __init__(self, window_s: float = 2.0, clock=time.monotonic):
+        self.window_s = float(window_s)
+        self._clock = clock
+        self._times = collections.deque()
+
+    def tick(self, now: Optional[float] = None) -> None:
+        self._times.append(self._clock() if now is None else now)
+
+    def rate(self, now: Optional[float] = None) -> float:
+        now = self._clock() if now is None else now
+        while self._times and self._times[0] < now - self.window_s:
+            self._times.popleft()
+        if len(self._times) < 2:
+            return 0.0
+        return (len(self._times) - 1) / max(self._times[-1] - self._times[0], 1e-9)
+
+
+class RunningError:
+    """Running RMS of (measured - predicted), per channel: cumulative and over the last `window` samples."""
+
+    def __init__(self, channels: int = 3, window: int = 100):
+        self._sq_sum = np.zeros(channels)
+        self.count = 0
+        self._recent = collections.deque(maxlen=int(window))
+
+    def add(self, measured, predicted) -> None:
+        err = np.asarray(measured, float) - np.asarray(predicted, float)
+        self._sq_sum += err * err
+        self.count += 1
+        self._recent.append(err * err)
+
+    def rms(self) -> np.ndarray:
+        return np.sqrt(self._sq_sum / self.count) if self.count else np.full(len(self._sq_sum), np.nan)
+
+    def recent_rms(self) -> np.ndarray:
+        if not self._recent:
+            return np.full(len(self._sq_sum), np.nan)
+        return np.sqrt(np.mean(np.asarray(self._recent), axis=0))
+
+    def reset(self) -> None:
+        self._sq_sum[:] = 0
+        self.count = 0
+        self._recent.clear()
+
+
+def summarize(values, qs=(50, 99)) -> Dict[str, float]:
+    """count, mean, min, max and the given percentiles of an array (JSON-able floats)."""
+    arr = np.asarray(values, dtype=float)
+    if arr.size == 0:
+        return {'count': 0}
+    out = {'count': int(arr.size), 'mean': float(arr.mean()), 'min': float(arr.min()),
+           'max': float(arr.max())}
+    for q, v in zip(qs, np.percentile(arr, list(qs))):
+        out[f'p{q:g}'] = float(v)
+    return out
