@@ -20,6 +20,7 @@ CLI := $(VENV)/bin/contact-estimator
 REQS := requirements/runtime.txt requirements/test.txt
 STAMP_REQS := $(VENV)/.stamp-requirements
 STAMP_PKG := $(VENV)/.stamp-package
+TESTS ?= test
 PYTEST_ARGS ?= -q
 STUDY_ARGS ?=
 BENCH_ARGS ?=
@@ -35,7 +36,7 @@ export PYTHONUNBUFFERED := 1
 
 help:
 	@echo 'make demo       set up .venv if needed, then run the end-to-end demo'
-	@echo 'make test       set up .venv if needed, then run the whole test suite'
+	@echo 'make test       set up .venv if needed, then run the whole test suite (TESTS=, PYTEST_ARGS=)'
 	@echo 'make venv       create/update .venv only (idempotent)'
 	@echo 'make bench      run all benchmarks (BENCH_ARGS=--quick for a smoke run)'
 	@echo 'make study      run the comparison study (STUDY_ARGS=... passed through)'
@@ -61,7 +62,7 @@ $(STAMP_PKG): $(STAMP_REQS) setup.py setup.cfg package.xml
 	@touch $@
 
 test: venv
-	$(VPY) -m pytest test $(PYTEST_ARGS)
+	$(VPY) -m pytest $(TESTS) $(PYTEST_ARGS)
 
 demo: venv
 	$(CLI) demo $(DEMO_ARGS)
