@@ -46,6 +46,10 @@ def colcon_ws(tmp_path_factory):
     colcon = VENV_BIN / 'colcon'
     assert colcon.exists(), f'colcon not found next to {sys.executable}: run `make venv`'
     ws = tmp_path_factory.mktemp('colcon_ws')
+    # Source modules as of the build (other work may add files to the tree meanwhile).
+    (ws / 'source_modules.txt').write_text('\n'.join(sorted(
+        str(p.relative_to(REPO)) for p in (REPO / PACKAGE).rglob('*.py')
+        if '__pycache__' not in p.parts)))
     cmd = [str(colcon), '--log-base', str(ws / 'log'), 'build',
            '--base-paths', str(REPO), '--packages-select', PACKAGE,
            '--build-base', str(ws / 'build'), '--install-base', str(ws / 'install'),
@@ -101,6 +105,12 @@ def test_colcon_build_install_tree(colcon_ws):
     site = prefix / 'lib' / f'python{sys.version_info.major}.{sys.version_info.minor}' / 'site-packages'
     for module in ('__init__.py', 'cli.py', 'config.py', 'ros_env.py', 'physics.py'):
         assert (site / PACKAGE / module).is_file(), f'{module} not installed into {site}'
+    # Every module of the source package is installed (a sub-folder without __init__.py is not).
+    sources = (colcon_ws / 'source_modules.txt').read_text().split()
+    assert f'{PACKAGE}/cli.py' in sources
+    missing = [rel for rel in sources if not (site / rel).is_file()]
+    assert not missing, (f'source modules not installed by colcon (sub-package without '
+                         f'__init__.py?): {missing}')
 
 
 def test_installed_tree_is_self_contained(colcon_ws, installed_env, tmp_path):
