@@ -1,0 +1,99 @@
+# Training configuration of the contact models (paper's Table 5 sizes and schedule).
+# The base below is the paper configuration; `presets` are merged on top of it
+# (contact_estimator.training.training_config(preset=...)). A checkpoint stores the fully
+# resolved config (without `presets`) and its hash.
+runtime:
+  # torch intra-op threads while training (null: leave torch's setting alone). Results are
+  # deterministic for a given seed *and* thread count (CPU matmul blocking depends on threads).
+  threads: 2
+  deterministic: true
+architecture:
+  embedding:
+    # input: (log k, log sigma0, log mu, log v_s) standardised with the training materials' stats
+    hidden: [64, 64]
+    dim: 32
+    activations: [swish, swish, tanh]
+  scaling:
+    hidden: [32, 16]
+    activations: [swish, swish, softplus]
+  fourier:
+    # phi(t) = [t / t_scale, sin(w_i t), cos(w_i t)] for the five w_i below (11 features).
+    # The paper lists pi ... 8pi without naming five; we take pi, 2pi, 3pi, 4pi, 8pi
+    # (0.5, 1, 1.5, 2, 4 Hz: they bracket the forcing's 0.3/0.8/1.5 Hz and its harmonics).
+    omegas: [pi, 2pi, 3pi, 4pi, 8pi]
+    t_scale: 5.0
+  state:
+    hidden: [256, 256, 96, 64, 32]
+    activation: swish
+  ude:
+    hidden: [32, 16]
+    s0: 100.0              # log s initialised to log(100)
+loss:
+  # data loss: MSE of (prediction - target) / std(target of that material and channel)
+  contrastive:
+    weight: 0.1
+    margin: 2.0
+  physics:
+    dt: 0.01               # central-difference step [s]
+    mass: null             # null: physics.mass of config/dataset.yaml
+    # residuals are made dimensionless per row: R1, R3 / (model's v scale), R2 / (k * model's delta scale)
+    adaptive:
+      beta: 0.95
+      eps: 1.0e-8
+      bounds: {r1: [0.1, 10.0], r2: [0.15, 0.40], r3: [0.1, 10.0]}
+  penalty:
+    # forces normalised by k * (model's delta scale) per row, so the cone geometry is kept
+    lambda_ineq: 0.5
+    lambda_friction: 1.5
+    lambda_neg: 0.02
+schedule:
+  stage1:                  # data only
+    epochs: 500
+    lr: 1.0e-4
+    betas: [0.9, 0.999]
+    weight_decay: 1.0e-4
+    clip_value: 0.3        # element-wise gradient clipping
+    patience: 150          # early stopping on the validation loss (best weights restored)
+  stage2:                  # physics (data-only models: same stage without physics terms)
+    epochs: 800
+    lr: 5.0e-5
+    betas: [0.9, 0.999]
+    weight_decay: 5.0e-5
+    clip_value: 0.3
+  stage3:                  # L-BFGS on the stage-2 objective (residual weights frozen)
+    max_iter: 300
+    tolerance_grad: 1.0e-6
+    tolerance_change: 1.0e-9
+    history_size: 50
+    lr: 1.0
+    line_search: strong_wolfe
+  ude_g:                   # UDE only: state/embedding/scaling frozen, g_theta trained on R2
+    epochs: 400
+    lr: 1.0e-4
+    betas: [0.9, 0.999]
+    weight_decay: 1.0e-5
+    clip_norm: 1.0
+collocation:
+  # paper: residuals at the training timestamps; dense: at every timestamp of every material
+  default: paper
+recovery:                  # UDE c_n recovery: fit of g(v) over this velocity range
+  v_min: -0.3
+  v_max: 0.3
+  n: 61
+log_every: 10              # progress-bar refresh / history of residual weights (epochs)
+presets:
+  paper: {}
+  demo:                    # ~1-2 minutes on 2 cores
+    schedule:
+      stage1: {epochs: 300, lr: 1.0e-3, patience: 100}
+      stage2: {epochs: 300, lr: 5.0e-4}
+      stage3: {max_iter: 100}
+      ude_g: {epochs: 300, lr: 1.0e-2}
+  quick:                   # tests / CI: seconds
+    architecture:
+      state: {hidden: [64, 64, 32]}
+    schedule:
+      stage1: {epochs: 150, lr: 3.0e-3, patience: 60}
+      stage2: {epochs: 150, lr: 1.0e-3}
+      stage3: {max_iter: 40}
+      ude_g: {epochs: 200, lr: 2.0e-2}

@@ -1,0 +1,176 @@
+"""Neural networks of the contact models (ROS-free, torch).
+
+- `MaterialEmbedding`: normalized descriptor (k, sigma0, mu, v_s) -> 32-d embedding
+  (64-64-32, swish, swish, tanh). c_n is deliberately not an input. Descriptors are normalized on a
+  log scale: x_i = (log p_i - mean_i) / std_i with mean/std over the training materials (a fixed
+  buffer, computed once from the material table before training).
+- `ScalingNet`: embedding -> 32-16-2 (swish, swish, softplus): per-material output scales of delta, v.
+- `FourierTime`: 11 features [t/t_scale, sin(w_1 t), cos(w_1 t), ..., sin(w_5 t), cos(w_5 t)].
+- `StateNet`: [embedding, phi(t)] -> 256-256-96-64-32 swish -> linear(3) -> tanh -> u in (-1, 1)^3.
+- `ContactNet`: the whole predictor. Physical state:
+      delta = a_delta * s_delta(e) * u_delta,  v = a_v * s_v(e) * u_v,  z = v_s * u_z
+  a = the data scaler (per channel, initialised to max |y| of the training targets, trainable in
+  stage 1, frozen afterwards); s(e) = scaling net; z is scaled by the material's v_s (a descriptor)
+  because |z| <= v_s holds for the reduced LuGre model started at z = 0.
+- `UDEDamping`: g_theta(v, e) = v * s * softplus(h_theta(e)), s = exp(log_s0) learnable,
+  h: 32-16-1 (swish, swish, linear). Linear in v by construction.
+"""
+import math
+from typing import Sequence
+
+import torch
+from torch import nn
+
+DESCRIPTOR_DIM = 4
+
+
+def mlp(sizes: Sequence[int], activations: Sequence[str]) -> nn.Sequential:
+    """Linear layers sizes[0]->sizes[1]->... each followed by the named activation ('' = none)."""
+    if len(activations) != len(sizes) - 1:
+        raise ValueError(f'mlp: {len(sizes) - 1} layers need as many activations, got {activations}')
+    layers = []
+    for i, act in enumerate(activations):
+        layers.append(nn.Linear(sizes[i], sizes[i + 1]))
+        if act:
+            layers.append(activation(act))
+    return nn.Sequential(*layers)
+
+
+def activation(name: str) -> nn.Module:
+    table = {'swish': nn.SiLU, 'silu': nn.SiLU, 'tanh': nn.Tanh, 'softplus': nn.Softplus,
+             'relu': nn.ReLU, 'linear': nn.Identity}
+    if name not in table:
+        raise ValueError(f'unknown activation {name!r}; known: {sorted(table)}')
+    return table[name]()
+
+
+class DescriptorNormalizer(nn.Module):
+    """log-scale standardisation of (k, sigma0, mu, v_s) with fixed statistics."""
+
+    def __init__(self, mean=None, std=None):
+        super().__init__()
+        self.register_buffer('mean', torch.zeros(DESCRIPTOR_DIM) if mean is None
+                             else torch.as_tensor(mean, dtype=torch.float32))
+        self.register_buffer('std', torch.ones(DESCRIPTOR_DIM) if std is None
+                             else torch.as_tensor(std, dtype=torch.float32))
+
+    @staticmethod
+    def statistics(descriptors):
+        logd = torch.log(torch.as_tensor(descriptors, dtype=torch.float64))
+        std = logd.std(dim=0, unbiased=False) if len(logd) > 1 else torch.ones(logd.shape[1])
+        return logd.mean(dim=0).float(), torch.clamp(std, min=1e-3).float()
+
+    def forward(self, descriptors):
+        return (torch.log(descriptors) - self.mean) / self.std
+
+
+class MaterialEmbedding(nn.Module):
+    def __init__(self, hidden=(64, 64), dim=32, activations=('swish', 'swish', 'tanh')):
+        super().__init__()
+        self.normalizer = DescriptorNormalizer()
+        self.net = mlp([DESCRIPTOR_DIM, *hidden, dim], list(activations))
+        self.dim = dim
+
+    def forward(self, descriptors):
+        return self.net(self.normalizer(descriptors))
+
+
+class ScalingNet(nn.Module):
+    def __init__(self, dim=32, hidden=(32, 16), activations=('swish', 'swish', 'softplus')):
+        super().__init__()
+        self.net = mlp([dim, *hidden, 2], list(activations))
+
+    def forward(self, e):
+        return self.net(e)
+
+
+class FourierTime(nn.Module):
+    def __init__(self, omegas: Sequence[float], t_scale: float = 1.0):
+        super().__init__()
+        self.register_buffer('omegas', torch.tensor([float(w) for w in omegas], dtype=torch.float32))
+        self.t_scale = float(t_scale)
+
+    @property
+    def dim(self) -> int:
+        return 1 + 2 * len(self.omegas)
+
+    def forward(self, t):
+        t = t.reshape(-1, 1)
+        wt = t * self.omegas
+        return torch.cat([t / self.t_scale, torch.sin(wt), torch.cos(wt)], dim=1)
+
+
+def parse_omegas(spec) -> list:
+    """Frequencies from config: numbers, or strings like 'pi', '2pi', '8*pi'."""
+    out = []
+    for item in spec:
+        if isinstance(item, str):
+            s = item.replace('*', '').replace(' ', '').lower()
+            if not s.endswith('pi'):
+                raise ValueError(f'fourier frequency {item!r}: expected a number or "<n>pi"')
+            factor = s[:-2]
+            out.append((float(factor) if factor else 1.0) * math.pi)
+        else:
+            out.append(float(item))
+    return out
+
+
+class StateNet(nn.Module):
+    def __init__(self, emb_dim=32, time_dim=11, hidden=(256, 256, 96, 64, 32), act='swish'):
+        super().__init__()
+        self.net = mlp([emb_dim + time_dim, *hidden, 3], [act] * len(hidden) + ['tanh'])
+
+    def forward(self, e, phi):
+        return self.net(torch.cat([e, phi], dim=1))
+
+
+class UDEDamping(nn.Module):
+    def __init__(self, emb_dim=32, hidden=(32, 16), log_s0=math.log(100.0)):
+        super().__init__()
+        self.h = mlp([emb_dim, *hidden, 1], ['swish'] * len(hidden) + ['linear'])
+        self.log_s = nn.Parameter(torch.tensor(float(log_s0)))
+
+    def coefficient(self, e):
+        """Per-row damping coefficient s * softplus(h(e)) (N s/m), shape (N,)."""
+        return torch.exp(self.log_s) * nn.functional.softplus(self.h(e)).squeeze(-1)
+
+    def forward(self, v, e):
+        return v * self.coefficient(e)
+
+
+class ContactNet(nn.Module):
+    """Embedding + scaling + time encoding + state net (+ UDE g for method 'ude')."""
+
+    def __init__(self, arch: dict, ude: bool = False):
+        super().__init__()
+        emb = arch.get('embedding', {})
+        sc = arch.get('scaling', {})
+        st = arch.get('state', {})
+        ft = arch.get('fourier', {})
+        self.embedding = MaterialEmbedding(tuple(emb.get('hidden', (64, 64))), int(emb.get('dim', 32)),
+                                           tuple(emb.get('activations', ('swish', 'swish', 'tanh'))))
+        dim = self.embedding.dim
+        self.scaling = ScalingNet(dim, tuple(sc.get('hidden', (32, 16))),
+                                  tuple(sc.get('activations', ('swish', 'swish', 'softplus'))))
+        self.time = FourierTime(parse_omegas(ft.get('omegas', ['pi', '2pi', '3pi', '4pi', '8pi'])),
+                                float(ft.get('t_scale', 1.0)))
+        self.state = StateNet(dim, self.time.dim, tuple(st.get('hidden', (256, 256, 96, 64, 32))),
+                              st.get('activation', 'swish'))
+        # data scaler: log of the per-channel amplitude of delta and v (trainable in stage 1 only)
+        self.log_amp = nn.Parameter(torch.zeros(2))
+        self.g = None
+        if ude:
+            u = arch.get('ude', {})
+            self.g = UDEDamping(dim, tuple(u.get('hidden', (32, 16))),
+                                math.log(float(u.get('s0', 100.0))))
+
+    def material_terms(self, descriptors):
+        """Per-material embedding (M, D) and physical output scales (M, 3) for descriptors (M, 4)."""
+        e = self.embedding(descriptors)
+        s = self.scaling(e) * torch.exp(self.log_amp)
+        scale = torch.cat([s, descriptors[:, 3:4]], dim=1)   # z scaled by v_s
+        return e, scale
+
+    def forward_rows(self, e_rows, scale_rows, t):
+        """State (N, 3) at times t (N,) for rows with embeddings e_rows (N, D), scales (N, 3)."""
+        return self.state(e_rows, self.time(t)) * scale_rows
