@@ -2,9 +2,9 @@
 
 Nothing here is mocked: colcon (colcon-ros + colcon-python-setup-py from the venv) builds the
 repository into a temporary workspace, the install tree is sourced with the `setup.sh` colcon
-generated, the estimator executable is resolved the way ros2run resolves it, started as a
-subprocess on the session's isolated DDS domain, seen in the ROS graph from a test node, and
-stopped with SIGINT.
+generated, the node executables are resolved the way ros2run resolves them, started as
+subprocesses on the session's isolated DDS domain, seen in the ROS graph from a test node, and
+stopped with SIGINT/SIGTERM (clean exit, rc 0).
 """
 import os
 import signal
@@ -163,59 +163,96 @@ def _graph_has(node, name, namespace='/'):
     return (name, namespace) in node.get_node_names_and_namespaces()
 
 
-def test_ros2_run_emulation_estimator_in_graph_and_sigint(colcon_ws, installed_env, rclpy_context,
-                                                         tmp_path):
-    """Emulates `ros2 run contact_estimator estimator` (ros2cli is not installable from PyPI)."""
+def _run_nodes_and_stop(context, env, cwd, runs, join_timeout=45.0, exit_timeout=20.0):
+    """Start each run = (executable, extra ros args, probe node name, signal) as a subprocess,
+    wait (bounded) until every probe node is in the ROS graph as seen from a test node, send each
+    its signal, and require rc 0, no traceback, and the node gone from the graph."""
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
 
-    prefix, exe = _ros2run_executable_path(PACKAGE, 'estimator', installed_env['AMENT_PREFIX_PATH'])
-    assert Path(prefix).resolve() == _installed_prefix(colcon_ws).resolve()
-    probe_name = 'ros2run_probe_estimator'
-    log_path = tmp_path / 'estimator.log'
-    node = rclpy.create_node('packaging_graph_watcher', context=rclpy_context)
-    executor = SingleThreadedExecutor(context=rclpy_context)
+    node = rclpy.create_node('packaging_graph_watcher', context=context)
+    executor = SingleThreadedExecutor(context=context)
     executor.add_node(node)
-    with open(log_path, 'w+') as log:
-        proc = subprocess.Popen([exe, '--ros-args', '-r', f'__node:={probe_name}'],
-                                env=installed_env, cwd=tmp_path, stdout=log,
-                                stderr=subprocess.STDOUT)
-        try:
-            deadline = time.monotonic() + 45
-            seen = False
-            while time.monotonic() < deadline and proc.poll() is None:
-                executor.spin_once(timeout_sec=0.2)
-                if _graph_has(node, probe_name):
-                    seen = True
-                    break
-            if not seen:
-                log.flush()
-                pytest.fail(f'estimator node /{probe_name} not seen in the graph of domain '
-                            f'{installed_env["ROS_DOMAIN_ID"]} (process rc={proc.poll()}); '
-                            f'saw {node.get_node_names_and_namespaces()}; output:\n'
-                            f'{_tail(log_path.read_text())}')
-            time.sleep(0.5)  # let the node finish its start-up before interrupting it
-            assert proc.poll() is None, 'estimator exited on its own after joining the graph'
-            proc.send_signal(signal.SIGINT)
+    procs = []
+    try:
+        for exe, extra, name, sig in runs:
+            log_path = Path(cwd) / f'{name}.log'
+            log = open(log_path, 'w')
+            cmd = [exe, '--ros-args', '-r', f'__node:={name}'] + list(extra)
+            procs.append((subprocess.Popen(cmd, env=env, cwd=cwd, stdout=log,
+                                           stderr=subprocess.STDOUT), log, log_path, name, sig))
+        deadline = time.monotonic() + join_timeout
+        waiting = {name for _, _, _, name, _ in procs}
+        while waiting and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.2)
+            waiting = {n for n in waiting if not _graph_has(node, n)}
+            for proc, log, log_path, name, _ in procs:
+                if name in waiting and proc.poll() is not None:
+                    log.flush()
+                    pytest.fail(f'{name} exited (rc {proc.returncode}) before joining the graph; '
+                                f'output:\n{_tail(log_path.read_text())}')
+        if waiting:
+            pytest.fail(f'nodes {sorted(waiting)} not seen in the graph of domain '
+                        f'{env["ROS_DOMAIN_ID"]} within {join_timeout:.0f} s; saw '
+                        f'{node.get_node_names_and_namespaces()}')
+        time.sleep(0.5)  # let the nodes finish their start-up before interrupting them
+        for proc, _, log_path, name, sig in procs:
+            assert proc.poll() is None, f'{name} exited on its own after joining the graph'
+            proc.send_signal(sig)
+        for proc, log, log_path, name, sig in procs:
             try:
-                rc = proc.wait(timeout=20)
+                rc = proc.wait(timeout=exit_timeout)
             except subprocess.TimeoutExpired:
-                pytest.fail('estimator did not exit within 20 s of SIGINT; output:\n'
-                            + _tail(log_path.read_text()))
+                pytest.fail(f'{name} did not exit within {exit_timeout:.0f} s of '
+                            f'{signal.Signals(sig).name}; output:\n{_tail(log_path.read_text())}')
+            log.close()
             output = log_path.read_text()
-            assert rc == 0, f'estimator exited with rc {rc} on SIGINT; output:\n{_tail(output)}'
+            assert rc == 0, (f'{name} exited with rc {rc} on {signal.Signals(sig).name}; '
+                             f'output:\n{_tail(output)}')
             assert 'Traceback' not in output, _tail(output)
-            # A clean shutdown leaves the graph (bounded wait for discovery to catch up).
-            deadline = time.monotonic() + 15
-            while time.monotonic() < deadline and _graph_has(node, probe_name):
-                executor.spin_once(timeout_sec=0.2)
-            assert not _graph_has(node, probe_name), 'estimator node still in the graph after exit'
-        finally:
+        # A clean shutdown leaves the graph (bounded wait for discovery to catch up).
+        deadline = time.monotonic() + 15
+        names = [name for _, _, _, name, _ in procs]
+        while time.monotonic() < deadline and any(_graph_has(node, n) for n in names):
+            executor.spin_once(timeout_sec=0.2)
+        left = [n for n in names if _graph_has(node, n)]
+        assert not left, f'nodes still in the graph after a clean exit: {left}'
+    finally:
+        for proc, log, *_ in procs:
             if proc.poll() is None:
                 proc.kill()
                 proc.wait(timeout=10)
-            executor.shutdown()
-            node.destroy_node()
+            log.close()
+        executor.shutdown()
+        node.destroy_node()
+
+
+def test_ros2_run_emulation_estimator_in_graph_and_sigint(colcon_ws, installed_env, rclpy_context,
+                                                         tmp_path):
+    """Emulates `ros2 run contact_estimator estimator` (ros2cli is not installable from PyPI):
+    resolved through the ament index of the colcon install, run with the workspace sourced, seen
+    in the isolated domain's graph, clean exit (rc 0) on SIGINT."""
+    prefix, exe = _ros2run_executable_path(PACKAGE, 'estimator', installed_env['AMENT_PREFIX_PATH'])
+    assert Path(prefix).resolve() == _installed_prefix(colcon_ws).resolve()
+    _run_nodes_and_stop(rclpy_context, installed_env, tmp_path,
+                        [(exe, [], 'ros2run_probe_estimator', signal.SIGINT)])
+
+
+def test_ros2_run_emulation_replay_and_recorder_sigterm_sigint(installed_env, rclpy_context,
+                                                              tmp_path):
+    """The other two node executables the same way: replay (looping) stopped with SIGTERM, the
+    recorder (into a bag under tmp) with SIGINT."""
+    ament = installed_env['AMENT_PREFIX_PATH']
+    _, replay = _ros2run_executable_path(PACKAGE, 'replay', ament)
+    _, recorder = _ros2run_executable_path(PACKAGE, 'recorder', ament)
+    _run_nodes_and_stop(rclpy_context, installed_env, tmp_path, [
+        (replay, ['-p', 'loop:=true'], 'ros2run_probe_replay', signal.SIGTERM),
+        (recorder, ['-p', f'output:={tmp_path / "bag"}'], 'ros2run_probe_recorder', signal.SIGINT),
+    ])
+    _, trainer = _ros2run_executable_path(PACKAGE, 'trainer', ament)
+    proc = subprocess.run([trainer, '--help'], env=installed_env, cwd=tmp_path,
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0 and proc.stdout.strip(), proc.stderr
 
 
 def test_cli_help_and_every_subcommand_help(ros_env, tmp_path):
