@@ -17,7 +17,8 @@ Definitions (every one is checked against hand-computed values in test/test_metr
 - `relative_gap(a, b)`: a / b - 1 (zero-shot error relative to the regular materials' error).
 - `percent_reduction(before, after)`: 100 (before - after) / before.
 - `ude_recovery(v, g, c_n)`: UDE parameter recovery from a learned damping curve g(v):
-      c_n_hat   least-squares slope of g against v (ordinary fit g ~ c_n_hat v + intercept),
+      c_n_hat   least-squares slope of g against v through the origin, sum(v g) / sum(v^2)
+                (as ContactModel.recover_c_n; g(0) = 0 for a damping force),
       rel_err   |c_n_hat - c_n| / c_n,
       a, b, c   least-squares cubic g ~ a v + b v^2 + c v^3 (no intercept): b, c measure non-linearity,
       cv_g      coefficient of variation std/|mean| of the local slope g(v)/v over |v| >= 10% of
@@ -125,7 +126,7 @@ def ude_recovery(v, g, c_n: Optional[float] = None, linear_floor: float = 0.1) -
     v, g = _arr(v).ravel(), _arr(g).ravel()
     if v.shape != g.shape or v.size < 4:
         raise ValueError(f'ude_recovery: need matching v, g with >= 4 points, got {v.shape}, {g.shape}')
-    slope, _intercept = np.polyfit(v, g, 1)
+    slope = float(np.dot(v, g) / np.dot(v, v))
     design = np.stack([v, v ** 2, v ** 3], axis=1)
     (a, b, c), *_ = np.linalg.lstsq(design, g, rcond=None)
     keep = np.abs(v) >= linear_floor * np.max(np.abs(v))

@@ -1,0 +1,149 @@
+"""The quick study end to end (real training in spawned workers), its report, and resume."""
+import json
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from contact_estimator import study_runner
+from contact_estimator.config import load_yaml
+from contact_estimator.dataset import build_dataset, synthetic_contact_data
+from contact_estimator.materials import load_materials
+from contact_estimator.physics import cone_violation
+from contact_estimator.study_report import TABLE_TITLES
+
+STATE_METRICS = ('mae_delta', 'mae_v', 'mae_f_n', 'mae_f_t', 'rms_r1', 'rms_r2', 'rms_r3',
+                 'rms_residual', 'violation_rate', 'violation_rate_truth', 'nmae_delta',
+                 'zs_mae_delta', 'zs_nmae_delta', 'zs_gap_nmae_delta', 'train_wall_s')
+UDE_METRICS = ('ude_c_n_hat', 'ude_rel_err', 'ude_b', 'ude_c', 'ude_cv_g', 'ude_corr')
+
+
+@pytest.fixture(scope='module')
+def quick_study(tmp_path_factory):
+    out = tmp_path_factory.mktemp('study') / 'quick'
+    rc = study_runner.main(['--quick', '--workers', '2', '--no-progress', '--out', str(out)])
+    assert rc == 0
+    return out
+
+
+def _records(results, cell):
+    return [r for r in results['records'] if r['cell'] == cell]
+
+
+def test_quick_study_covers_every_cell_of_its_grid(quick_study):
+    results = json.loads((quick_study / 'results.json').read_text())
+    cfg = study_runner.load_study_config(quick=True)
+    cells = study_runner.expand_cells(cfg)
+    assert len(cells) >= 7 and {c['method'] for c in cells} == {'data', 'pinn', 'pinn_penalty', 'ude'}
+    assert {c['scope'] for c in cells} == {'interp', 'extrap'}
+    assert results['failures'] == {}
+    assert results['config']['quick'] is True and results['versions']['torch']
+    zs_names = [m.name for m in load_materials() if m.split == 'zero_shot']
+    all_names = [m.name for m in load_materials()]
+    for cell in cells:
+        info = results['cells'][cell['id']]
+        assert info['status'] == 'ok' and info['torch_threads'] == 1
+        recs = _records(results, cell['id'])
+        assert all(r['config_hash'] == results['config_hash'] for r in recs)
+        pooled = {r['metric']: r['value'] for r in recs if r['material'] is None}
+        for metric in STATE_METRICS:
+            assert metric in pooled and math.isfinite(pooled[metric]), (cell['id'], metric)
+        assert pooled['mae_delta'] > 0 and 0 <= pooled['violation_rate'] <= 1
+        zs = {r['material'] for r in recs if r['metric'] == 'zs_mae_delta' and r['material']}
+        assert zs == set(zs_names)
+        if cell['method'] == 'ude':
+            for metric in UDE_METRICS:
+                mats = {r['material'] for r in recs if r['metric'] == metric}
+                assert mats == set(all_names), metric
+        if cell['method'] in ('pinn', 'pinn_penalty', 'ude'):
+            assert 'residual_weight_r2' in pooled
+
+
+def test_truth_floor_matches_an_independent_recount(quick_study):
+    """violation_rate_truth of a cell == the cone rule applied to the exact forces of its test split."""
+    results = json.loads((quick_study / 'results.json').read_text())
+    cell = next(c for c in study_runner.expand_cells(study_runner.load_study_config(quick=True))
+                if c['method'] == 'data' and c['scope'] == 'interp')
+    mats = load_materials()
+    ds = build_dataset(synthetic_contact_data(mats), cell['density'], cell['noise'], cell['scope'],
+                       cell['seed'])
+    k = np.array([m.k for m in ds.materials])[ds.test.material_index]
+    s0 = np.array([m.sigma0 for m in ds.materials])[ds.test.material_index]
+    mu = np.array([m.mu for m in ds.materials])[ds.test.material_index]
+    expected = float(np.mean(cone_violation(k * ds.test.y_true[:, 0], s0 * ds.test.y_true[:, 2], mu)))
+    got = next(r['value'] for r in _records(results, cell['id'])
+               if r['metric'] == 'violation_rate_truth' and r['material'] is None)
+    assert got == pytest.approx(expected, abs=1e-12)
+    counted = next(r['value'] for r in _records(results, cell['id'])
+                   if r['metric'] == 'violation_rate_truth' and r['material'] is None)
+    assert 0 < counted < 0.05    # the reduced LuGre truth violates only near delta = 0
+
+
+def test_report_has_every_table_verdict_and_figures(quick_study):
+    report = (quick_study / 'report.md').read_text()
+    for title in TABLE_TITLES.values():
+        assert f'## {title}' in report
+    assert '## Verdict' in report
+    for claim in ('sparse', 'penalty', 'zero_shot', 'extrap', 'ude'):
+        text = load_yaml('study')['paper']['claims'][claim]
+        assert text in report
+    assert report.count('Measured:') == 5
+    # the table cells hold measured numbers: Table 1's first data row has a finite MAE
+    rows = [ln for ln in report.splitlines() if ln.startswith('| sparse, σ=0.01, interp | data-only')]
+    assert rows and float(rows[0].split('|')[3].split()[0]) > 0
+    for name in ('fig1_ablation.png', 'fig2_zero_shot_material_3.png', 'fig3_ude_g.png',
+                 'fig4_zero_shot_material_6.png', 'fig5_zero_shot_material_9.png'):
+        path = quick_study / name
+        assert path.read_bytes()[:8] == b'\x89PNG\r\n\x1a\n', name
+        assert f'({name})' in report
+
+
+def test_resume_skips_done_cells_and_reruns_only_missing_ones(quick_study):
+    path = quick_study / 'results.json'
+    before = json.loads(path.read_text())
+    cfg = study_runner.load_study_config(quick=True)
+    summary = study_runner.run_study(cfg, quick_study, workers=2, progress=False,
+                                     make_report=False, log=lambda *a: None)
+    assert summary['ran'] == 0 and summary['skipped'] == summary['cells']
+    assert json.loads(path.read_text())['records'] == before['records']
+    # drop one finished cell: the rerun trains exactly that cell and leaves the others untouched
+    victim = next(c for c in study_runner.expand_cells(cfg) if c['method'] == 'data'
+                  and c['scope'] == 'extrap')['id']
+    trimmed = dict(before)
+    trimmed['cells'] = {k: v for k, v in before['cells'].items() if k != victim}
+    trimmed['records'] = [r for r in before['records'] if r['cell'] != victim]
+    path.write_text(json.dumps(trimmed))
+    summary = study_runner.run_study(cfg, quick_study, workers=1, progress=False,
+                                     make_report=False, log=lambda *a: None)
+    assert summary['ran'] == 1 and summary['ok'] == 1 and summary['skipped'] == summary['cells'] - 1
+    after = json.loads(path.read_text())
+    assert after['cells'][victim]['status'] == 'ok'
+    others = [r for r in after['records'] if r['cell'] != victim]
+    assert others == [r for r in before['records'] if r['cell'] != victim]
+    assert len(_records(after, victim)) == len(_records(before, victim))
+
+
+def test_config_hash_ignores_the_grid_but_not_training(tmp_path):
+    cfg = study_runner.load_study_config(quick=True)
+    mats = load_materials()
+    dcfg = load_yaml('dataset')
+    tcfg = study_runner.resolve_training_config(cfg['training'])
+    from contact_estimator.config import config_hash
+    h0 = config_hash(study_runner.hash_basis(cfg, tcfg, dcfg, mats))
+    bigger = dict(cfg, grid=dict(cfg['grid'], seeds=[0, 1, 2]))
+    assert config_hash(study_runner.hash_basis(bigger, tcfg, dcfg, mats)) == h0
+    assert len(study_runner.expand_cells(bigger)) == 3 * len(study_runner.expand_cells(cfg))
+    tcfg2 = study_runner.resolve_training_config({'preset': 'quick',
+                                                  'overrides': {'runtime': {'threads': 2}}})
+    assert config_hash(study_runner.hash_basis(cfg, tcfg2, dcfg, mats)) != h0
+
+
+def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
+    cfg = load_yaml('study')
+    cfg['grid']['methods'] = ['data', 'transformer']
+    path = tmp_path / 'bad.yaml'
+    path.write_text(yaml.safe_dump(cfg))
+    assert study_runner.main(['--config', str(path), '--out', str(tmp_path / 'o')]) == 2
+    assert 'transformer' in capsys.readouterr().err
+    assert study_runner.main(['--report-only', '--out', str(tmp_path / 'nothing')]) == 2
