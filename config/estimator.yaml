@@ -1,0 +1,23 @@
+# Parameters of the estimator node (contact_estimator). Load with:
+#   contact-estimator estimator --ros-args --params-file config/estimator.yaml
+# Every parameter and its meaning: contact-estimator estimator --help
+contact_estimator:
+  ros__parameters:
+    model_path: ''              # checkpoint from `contact-estimator train` (set it at run time too)
+    material: material_3        # name from config/materials.yaml (or the model's table)
+    # explicit descriptor of an unseen material (all four > 0: used instead of the name)
+    k: 0.0
+    sigma0: 0.0
+    mu: 0.0
+    v_s: 0.0
+    input_topic: /contact/material_3/measured_state
+    descriptor_topic: ''        # e.g. /contact/material_3/descriptor to follow announced materials
+    frame_id: contact
+    qos_depth: 1000
+    wrench_topic: ~/wrench
+    admissibility_topic: ~/admissibility
+    state_topic: ~/state
+    diagnostics_topic: /diagnostics
+    diagnostics_period: 1.0
+    latency_window: 10000
+    backend: numpy
