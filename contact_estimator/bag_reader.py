@@ -1,0 +1,614 @@
+"""Read rosbag2 MCAP bags without rosbag2 (ROS-free, own MCAP record parser).
+
+`BagReader(path)` accepts
+- a bag directory with ``metadata.yaml`` (rosbag2 versions 4..9) listing one or more
+  ``<name>_N.mcap`` files (split bags: messages are merged in log-time order);
+- a bag directory without ``metadata.yaml`` (e.g. the recorder was killed before writing it):
+  its ``*.mcap`` files, in ``_N`` order;
+- a bare ``.mcap`` file.
+
+A file without summary/footer (writer killed mid-recording) or cut anywhere is recovered up to its
+last complete record: every complete chunk (CRC-checked when the writer stored one) is read, the
+partial tail is dropped, and `notes` / `recovered` say so. Topic counts of such a file come from
+scanning it; for intact files from the MCAP statistics record.
+
+    bag = BagReader('msg_bags/contact_default')
+    bag.topics['/contact/material_1/measured_state'].count
+    for raw in bag.messages(['/chatter']):       # RawMessage(topic, type, data, log/publish ns)
+        ...
+    for raw, msg in bag.decoded():               # decoded with mcap_ros2, from the bag's schema
+        ...
+"""
+import hashlib
+import heapq
+import logging
+import struct
+import zlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Dict, Iterable, Iterator, List, NamedTuple, Optional, Tuple
+
+from .bag_records import METADATA_FILE, BagMetadata, MetadataError, parse_qos_profiles
+
+LOG = logging.getLogger(__name__)
+MAGIC = b'\x89MCAP0\r\n'
+
+OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
+OP_CHUNK_INDEX, OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_DATA_END = 0x08, 0x0B, 0x0C, 0x0D, 0x0F
+
+_REC = struct.Struct('<BQ')
+_MSG = struct.Struct('<HIQQ')
+_U16 = struct.Struct('<H')
+_U32 = struct.Struct('<I')
+_U64 = struct.Struct('<Q')
+
+
+class BagFormatError(ValueError):
+    """The file is not a readable MCAP bag."""
+
+
+class RawMessage(NamedTuple):
+    topic: str
+    type: str
+    data: bytes
+    log_time_ns: int
+    publish_time_ns: int
+
+
+@dataclass
+class TopicInfo:
+    name: str
+    type: str
+    count: int = 0
+    serialization_format: str = 'cdr'
+    offered_qos_profiles: List[dict] = field(default_factory=list)
+    type_hash: str = ''
+
+
+@dataclass
+class _Schema:
+    id: int
+    name: str
+    encoding: str
+    data: bytes
+
+
+@dataclass
+class _Channel:
+    id: int
+    schema_id: int
+    topic: str
+    message_encoding: str
+    metadata: Dict[str, str]
+
+
+# --- record field parsing ------------------------------------------------------------------------
+def _str(buf, off) -> Tuple[str, int]:
+    (n,) = _U32.unpack_from(buf, off)
+    off += 4
+    if off + n > len(buf):
+        raise BagFormatError('string runs past the end of its record')
+    return bytes(buf[off:off + n]).decode('utf-8'), off + n
+
+
+def _bytes(buf, off, width=_U32) -> Tuple[bytes, int]:
+    (n,) = width.unpack_from(buf, off)
+    off += width.size
+    if off + n > len(buf):
+        raise BagFormatError('byte array runs past the end of its record')
+    return bytes(buf[off:off + n]), off + n
+
+
+def _map(buf, off) -> Tuple[Dict[str, str], int]:
+    (n,) = _U32.unpack_from(buf, off)
+    off += 4
+    end = off + n
+    out = {}
+    while off < end:
+        key, off = _str(buf, off)
+        value, off = _str(buf, off)
+        out[key] = value
+    return out, end
+
+
+def _parse_schema(buf, off=0) -> _Schema:
+    (sid,) = _U16.unpack_from(buf, off)
+    name, off = _str(buf, off + 2)
+    encoding, off = _str(buf, off)
+    data, off = _bytes(buf, off)
+    return _Schema(sid, name, encoding, data)
+
+
+def _parse_channel(buf, off=0) -> _Channel:
+    cid, sid = struct.unpack_from('<HH', buf, off)
+    topic, off = _str(buf, off + 4)
+    encoding, off = _str(buf, off)
+    meta, off = _map(buf, off)
+    return _Channel(cid, sid, topic, encoding, meta)
+
+
+def _decompress(compression: str, data: bytes, size: int) -> bytes:
+    if compression == '':
+        return data
+    if compression == 'zstd':
+        import zstandard
+        return zstandard.ZstdDecompressor().decompress(data, max_output_size=size)
+    if compression == 'lz4':
+        import lz4.frame
+        return lz4.frame.decompress(data)
+    raise BagFormatError(f'unsupported chunk compression {compression!r}')
+
+
+class _McapFile:
+    """Index of one MCAP file: header, schemas, channels, counts, chunk layout, metadata."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        self.size = path.stat().st_size
+        self.profile = self.library = ''
+        self.schemas: Dict[int, _Schema] = {}
+        self.channels: Dict[int, _Channel] = {}
+        self.counts: Dict[int, int] = {}
+        self.metadata: List[Tuple[str, Dict[str, str]]] = []
+        self.chunk_ranges: List[Tuple[int, int]] = []   # (start, end) log times, file order
+        self.t_min: Optional[int] = None
+        self.t_max: Optional[int] = None
+        self.data_start = 0
+        self.data_end = self.size            # where the data section ends (summary or EOF)
+        self.has_summary = False
+        self.notes: List[str] = []
+        with open(path, 'rb') as f:
+            self._read_header(f)
+            if not self._read_summary(f):
+                self._scan(f)
+
+    # header / summary -----------------------------------------------------------------------
+    def _read_header(self, f) -> None:
+        magic = f.read(8)
+        if magic != MAGIC:
+            raise BagFormatError(f'{self.path}: not an MCAP file (bad magic {magic[:8]!r})')
+        head = f.read(9)
+        if len(head) < 9 or head[0] != OP_HEADER:
+            raise BagFormatError(f'{self.path}: MCAP file lacks its Header record')
+        (length,) = _U64.unpack_from(head, 1)
+        body = f.read(length)
+        if len(body) < length:
+            raise BagFormatError(f'{self.path}: MCAP Header record is truncated')
+        self.profile, off = _str(body, 0)
+        self.library, _ = _str(body, off)
+        self.data_start = 8 + 9 + length
+
+    def _read_summary(self, f) -> bool:
+        """Use the summary section when the file ends with a valid footer; False otherwise."""
+        if self.size < self.data_start + 37 + 8:
+            self.notes.append(f'{self.path.name}: no footer (file ends after '
+                              f'{self.size} bytes): recovered by scanning')
+            return False
+        f.seek(self.size - 37)
+        tail = f.read(37)
+        if tail[-8:] != MAGIC or tail[0] != OP_FOOTER:
+            self.notes.append(f'{self.path.name}: no valid footer (truncated or unfinished '
+                              'file): recovered by scanning up to the last complete chunk')
+            return False
+        summary_start, _summary_offset_start = struct.unpack_from('<QQ', tail, 9)
+        if summary_start == 0 or not self.data_start <= summary_start <= self.size - 37:
+            self.notes.append(f'{self.path.name}: footer without summary: scanned')
+            return False
+        f.seek(summary_start)
+        summary = f.read(self.size - 37 - summary_start)
+        stats = None
+        chunk_ranges, meta_offsets = [], []
+        try:
+            off = 0
+            while off + 9 <= len(summary):
+                op, length = _REC.unpack_from(summary, off)
+                start, end = off + 9, off + 9 + length
+                if end > len(summary):
+                    raise BagFormatError('summary record runs past the summary section')
+                if op == OP_SCHEMA:
+                    s = _parse_schema(summary, start)
+                    self.schemas[s.id] = s
+                elif op == OP_CHANNEL:
+                    c = _parse_channel(summary, start)
+                    self.channels[c.id] = c
+                elif op == OP_STATISTICS:
+                    stats = summary[start:end]
+                elif op == OP_CHUNK_INDEX:
+                    t0, t1 = struct.unpack_from('<QQ', summary, start)
+                    chunk_ranges.append((t0, t1))
+                elif op == OP_METADATA_INDEX:
+                    moff, mlen = struct.unpack_from('<QQ', summary, start)
+                    meta_offsets.append((moff, mlen))
+                off = end
+        except (BagFormatError, struct.error, UnicodeDecodeError) as exc:
+            self.notes.append(f'{self.path.name}: unreadable summary ({exc}): scanned instead')
+            self.schemas.clear()
+            self.channels.clear()
+            return False
+        if stats is None:
+            self.notes.append(f'{self.path.name}: summary without statistics: scanned')
+            return False
+        (msg_count, _n_schemas, _n_channels, _n_att, _n_meta, _n_chunks, t0, t1) = \
+            struct.unpack_from('<QHIIIIQQ', stats, 0)
+        (nbytes,) = _U32.unpack_from(stats, 42)
+        counts = {}
+        for i in range(nbytes // 10):
+            cid, n = struct.unpack_from('<HQ', stats, 46 + 10 * i)
+            counts[cid] = n
+        self.counts = counts
+        if msg_count:
+            self.t_min, self.t_max = t0, t1
+        self.chunk_ranges = chunk_ranges
+        self.data_end = summary_start
+        self.has_summary = True
+        for moff, mlen in meta_offsets:
+            f.seek(moff)
+            rec = f.read(mlen)
+            if len(rec) == mlen and rec and rec[0] == OP_METADATA:
+                name, off = _str(rec, 9)
+                values, _ = _map(rec, off)
+                self.metadata.append((name, values))
+        return True
+
+    def _scan(self, f) -> None:
+        """No usable summary: read every complete record, counting messages per channel."""
+        counts: Dict[int, int] = {}
+        t_min = t_max = None
+        n_chunks = 0
+        for kind, payload in self.iter_data(f, scanning=True):
+            if kind == 'chunk':
+                n_chunks += 1
+                chunk_min = chunk_max = None
+                for cid, _seq, lt, _pt, _data in payload:
+                    counts[cid] = counts.get(cid, 0) + 1
+                    chunk_min = lt if chunk_min is None or lt < chunk_min else chunk_min
+                    chunk_max = lt if chunk_max is None or lt > chunk_max else chunk_max
+                if chunk_min is not None:
+                    self.chunk_ranges.append((chunk_min, chunk_max))
+                    t_min = chunk_min if t_min is None else min(t_min, chunk_min)
+                    t_max = chunk_max if t_max is None else max(t_max, chunk_max)
+        self.counts = counts
+        self.t_min, self.t_max = t_min, t_max
+        self.notes.append(f'{self.path.name}: recovered {sum(counts.values())} messages '
+                          f'from {n_chunks} complete chunk(s)')
+
+    # data section ---------------------------------------------------------------------------
+    def iter_data(self, f, scanning: bool = False):
+        """Yield ('chunk', [(cid, seq, log, pub, data), ...]) for each complete chunk (and
+        un-chunked message runs), registering schemas/channels/metadata found on the way."""
+        f.seek(self.data_start)
+        pos = self.data_start
+        end = self.data_end
+        loose = []
+        while pos + 9 <= end:
+            head = f.read(9)
+            if len(head) < 9:
+                break
+            op, length = _REC.unpack_from(head, 0)
+            if pos + 9 + length > end:
+                if scanning:
+                    self.notes.append(f'{self.path.name}: record (opcode 0x{op:02x}) at byte '
+                                      f'{pos} is cut off: dropped')
+                break
+            if op in (OP_FOOTER, OP_DATA_END) and not scanning:
+                break
+            if op == OP_CHUNK:
+                body = f.read(length)
+                try:
+                    records = self._chunk_records(body, pos)
+                except BagFormatError as exc:
+                    if scanning:
+                        self.notes.append(str(exc) + ': dropped from there on')
+                    break
+                if loose:
+                    yield 'chunk', loose
+                    loose = []
+                yield 'chunk', records
+            elif op == OP_MESSAGE:
+                body = f.read(length)
+                cid, seq, lt, pt = _MSG.unpack_from(body, 0)
+                loose.append((cid, seq, lt, pt, body[22:]))
+            elif op == OP_SCHEMA and scanning:
+                s = _parse_schema(f.read(length))
+                self.schemas[s.id] = s
+            elif op == OP_CHANNEL and scanning:
+                c = _parse_channel(f.read(length))
+                self.channels[c.id] = c
+            elif op == OP_METADATA and scanning:
+                body = f.read(length)
+                name, off = _str(body, 0)
+                values, _ = _map(body, off)
+                self.metadata.append((name, values))
+            elif op in (OP_FOOTER, OP_DATA_END):
+                break
+            else:
+                f.seek(length, 1)
+            pos += 9 + length
+        if loose:
+            yield 'chunk', loose
+
+    def _chunk_records(self, body: bytes, pos: int) -> list:
+        try:
+            _t0, _t1, usize, crc = struct.unpack_from('<QQQI', body, 0)
+            compression, off = _str(body, 28)
+            (rlen,) = _U64.unpack_from(body, off)
+            off += 8
+            if off + rlen > len(body):
+                raise BagFormatError(f'{self.path.name}: chunk at byte {pos} is cut off')
+            data = _decompress(compression, body[off:off + rlen], usize)
+        except BagFormatError:
+            raise
+        except Exception as exc:  # noqa: BLE001 - corrupt compressed data, struct errors
+            raise BagFormatError(f'{self.path.name}: chunk at byte {pos} is unreadable '
+                                 f'({type(exc).__name__}: {exc})') from None
+        if len(data) != usize:
+            raise BagFormatError(f'{self.path.name}: chunk at byte {pos} decompresses to '
+                                 f'{len(data)} bytes, expected {usize}')
+        if crc and zlib.crc32(data) != crc:
+            raise BagFormatError(f'{self.path.name}: chunk at byte {pos} fails its CRC check')
+        out = []
+        off, n = 0, len(data)
+        unpack_rec, unpack_msg = _REC.unpack_from, _MSG.unpack_from
+        append = out.append
+        while off + 9 <= n:
+            op, length = unpack_rec(data, off)
+            start = off + 9
+            off = start + length
+            if off > n:
+                raise BagFormatError(f'{self.path.name}: chunk at byte {pos} holds a cut-off '
+                                     'record')
+            if op == OP_MESSAGE:
+                cid, seq, lt, pt = unpack_msg(data, start)
+                append((cid, seq, lt, pt, data[start + 22:off]))
+            elif op == OP_SCHEMA:
+                s = _parse_schema(data[start:off])
+                self.schemas.setdefault(s.id, s)
+            elif op == OP_CHANNEL:
+                c = _parse_channel(data[start:off])
+                self.channels.setdefault(c.id, c)
+        return out
+
+    def time_sorted_chunks(self) -> bool:
+        """True when chunks do not overlap in log time and come in time order."""
+        last = -1
+        for t0, t1 in self.chunk_ranges:
+            if t0 < last:
+                return False
+            last = t1
+        return True
+
+
+class BagReader:
+    """Reader of rosbag2 MCAP bags (see module docstring)."""
+
+    def __init__(self, path):
+        self.path = Path(path)
+        if not self.path.exists():
+            raise FileNotFoundError(f'no bag at {self.path}')
+        self.metadata: Optional[BagMetadata] = None
+        self.notes: List[str] = []
+        if self.path.is_dir():
+            meta_path = self.path / METADATA_FILE
+            if meta_path.is_file():
+                self.metadata = BagMetadata.read(meta_path)
+                if self.metadata.storage_identifier != 'mcap':
+                    raise BagFormatError(f'{self.path}: storage {self.metadata.storage_identifier!r}'
+                                         ' is not supported (only mcap)')
+                names = self.metadata.relative_file_paths or [f.path for f in self.metadata.files]
+                paths = [self.path / Path(n).name for n in names]
+                missing = [str(p) for p in paths if not p.is_file()]
+                if missing:
+                    raise FileNotFoundError(f'{meta_path} lists missing bag files: {missing}')
+            else:
+                paths = sorted(self.path.glob('*.mcap'), key=_split_index)
+                if not paths:
+                    raise FileNotFoundError(f'{self.path} holds neither {METADATA_FILE} nor '
+                                            '*.mcap files')
+                self.notes.append(f'{self.path.name}: no {METADATA_FILE} (writer did not finish?)'
+                                  f'; reading {[p.name for p in paths]}')
+        elif self.path.suffix == '.mcap' or self.path.is_file():
+            paths = [self.path]
+        else:
+            raise BagFormatError(f'{self.path} is neither a bag directory nor an .mcap file')
+        self.files: List[_McapFile] = [_McapFile(p) for p in paths]
+        for f in self.files:
+            self.notes.extend(f.notes if not f.has_summary else [])
+            if f.profile != 'ros2':
+                self.notes.append(f'{f.path.name}: MCAP profile {f.profile!r} (expected ros2)')
+        if self.metadata is None:
+            self.metadata = self._embedded_metadata()
+        for note in self.notes:
+            LOG.info('%s', note)
+        self._decoders = {}
+        self._topics = self._build_topics()
+
+    # --- bag-level information ----------------------------------------------------------------
+    @property
+    def recovered(self) -> bool:
+        """True if some file had no usable summary and was read by scanning."""
+        return any(not f.has_summary for f in self.files)
+
+    @property
+    def file_paths(self) -> List[Path]:
+        return [f.path for f in self.files]
+
+    @property
+    def custom_data(self) -> Dict[str, str]:
+        return dict(self.metadata.custom_data) if self.metadata else {}
+
+    @property
+    def message_count(self) -> int:
+        return sum(t.count for t in self._topics.values())
+
+    @property
+    def start_time_ns(self) -> Optional[int]:
+        times = [f.t_min for f in self.files if f.t_min is not None]
+        return min(times) if times else None
+
+    @property
+    def end_time_ns(self) -> Optional[int]:
+        times = [f.t_max for f in self.files if f.t_max is not None]
+        return max(times) if times else None
+
+    @property
+    def library(self) -> str:
+        return self.files[0].library if self.files else ''
+
+    @property
+    def mcap_metadata(self) -> List[Tuple[str, Dict[str, str]]]:
+        return [m for f in self.files for m in f.metadata]
+
+    def sha256(self) -> Dict[str, str]:
+        """{file name: sha256 hex} of the bag's MCAP files."""
+        out = {}
+        for f in self.files:
+            h = hashlib.sha256()
+            with open(f.path, 'rb') as fh:
+                for block in iter(lambda: fh.read(1 << 20), b''):
+                    h.update(block)
+            out[f.path.name] = h.hexdigest()
+        return out
+
+    def schema_text(self, type_name: str) -> Optional[str]:
+        for f in self.files:
+            for s in f.schemas.values():
+                if s.name == type_name:
+                    return s.data.decode('utf-8')
+        return None
+
+    def _embedded_metadata(self) -> Optional[BagMetadata]:
+        for name, values in reversed(self.mcap_metadata):
+            if name == 'rosbag2' and 'serialized_metadata' in values:
+                try:
+                    return BagMetadata.from_yaml(values['serialized_metadata'],
+                                                 'MCAP rosbag2 metadata record')
+                except MetadataError as exc:
+                    self.notes.append(f'embedded rosbag2 metadata unreadable: {exc}')
+        return None
+
+    def _build_topics(self) -> Dict[str, TopicInfo]:
+        topics: Dict[str, TopicInfo] = {}
+        for f in self.files:
+            for cid, ch in f.channels.items():
+                schema = f.schemas.get(ch.schema_id)
+                type_name = schema.name if schema else ''
+                info = topics.get(ch.topic)
+                if info is None:
+                    qos = []
+                    if ch.metadata.get('offered_qos_profiles'):
+                        try:
+                            qos = parse_qos_profiles(ch.metadata['offered_qos_profiles'])
+                        except MetadataError as exc:
+                            self.notes.append(f'{ch.topic}: unreadable QoS in channel ({exc})')
+                    info = topics[ch.topic] = TopicInfo(
+                        ch.topic, type_name, 0, ch.message_encoding, qos,
+                        ch.metadata.get('topic_type_hash', ''))
+                elif type_name and info.type and type_name != info.type:
+                    raise BagFormatError(f'topic {ch.topic} has two types in {self.path}: '
+                                         f'{info.type} and {type_name}')
+                info.count += f.counts.get(cid, 0)
+        if self.metadata is not None:
+            for rec in self.metadata.topics:
+                info = topics.get(rec.name)
+                if info is None:
+                    topics[rec.name] = TopicInfo(rec.name, rec.type, 0, rec.serialization_format,
+                                                 list(rec.offered_qos_profiles),
+                                                 rec.type_description_hash)
+                    continue
+                info.type = info.type or rec.type
+                info.offered_qos_profiles = info.offered_qos_profiles or \
+                    list(rec.offered_qos_profiles)
+                info.type_hash = info.type_hash or rec.type_description_hash
+        return topics
+
+    @property
+    def topics(self) -> Dict[str, TopicInfo]:
+        return self._topics
+
+    # --- messages ------------------------------------------------------------------------------
+    def _file_messages(self, f: _McapFile, wanted: Optional[set]) -> Iterator[RawMessage]:
+        chan = {}
+        for cid, ch in f.channels.items():
+            schema = f.schemas.get(ch.schema_id)
+            chan[cid] = (ch.topic, schema.name if schema else self._topics[ch.topic].type)
+        streaming = f.has_summary and f.time_sorted_chunks()
+        pending = []
+        with open(f.path, 'rb') as fh:
+            for _kind, records in f.iter_data(fh):
+                batch = []
+                for cid, _seq, lt, pt, data in records:
+                    info = chan.get(cid)
+                    if info is None:   # channel declared inside a chunk of a scanned file
+                        ch = f.channels.get(cid)
+                        if ch is None:
+                            raise BagFormatError(f'{f.path.name}: message on unknown channel '
+                                                 f'{cid}')
+                        schema = f.schemas.get(ch.schema_id)
+                        info = chan[cid] = (ch.topic, schema.name if schema else '')
+                    if wanted is None or info[0] in wanted:
+                        batch.append(RawMessage(info[0], info[1], data, lt, pt))
+                if streaming:
+                    if any(batch[i].log_time_ns > batch[i + 1].log_time_ns
+                           for i in range(len(batch) - 1)):
+                        batch.sort(key=_log_time)
+                    yield from batch
+                else:
+                    pending.extend(batch)
+        if not streaming:
+            pending.sort(key=_log_time)   # stable: file order among equal log times
+            yield from pending
+
+    def messages(self, topics: Optional[Iterable[str]] = None) -> Iterator[RawMessage]:
+        """Raw messages (of `topics`, default all) in log-time order across all files."""
+        wanted = None
+        if topics is not None:
+            wanted = {topics} if isinstance(topics, str) else set(topics)
+        iters = [self._file_messages(f, wanted) for f in self.files]
+        if len(iters) == 1:
+            return iters[0]
+        ordered = all(a.t_max is None or b.t_min is None or a.t_max <= b.t_min
+                      for a, b in zip(self.files, self.files[1:]))
+        if ordered:
+            return _chain(iters)
+        return heapq.merge(*iters, key=_log_time)
+
+    def decoder(self, topic: str):
+        """mcap_ros2 decoder (CDR bytes -> message object) built from the bag's own schema."""
+        dec = self._decoders.get(topic)
+        if dec is None:
+            info = self._topics.get(topic)
+            if info is None:
+                raise KeyError(f'topic {topic!r} not in bag {self.path}')
+            text = self.schema_text(info.type)
+            if text is None:
+                raise BagFormatError(f'{topic}: the bag holds no schema for {info.type}')
+            from mcap_ros2._dynamic import generate_dynamic
+            decoders = generate_dynamic(info.type, text)
+            if info.type not in decoders:
+                raise BagFormatError(f'{topic}: cannot build a decoder for {info.type}')
+            dec = self._decoders[topic] = decoders[info.type]
+        return dec
+
+    def decoded(self, topics: Optional[Iterable[str]] = None):
+        """(RawMessage, decoded message object) pairs in log-time order."""
+        for raw in self.messages(topics):
+            yield raw, self.decoder(raw.topic)(raw.data)
+
+    def __repr__(self) -> str:
+        return (f'BagReader({str(self.path)!r}: {len(self.files)} file(s), '
+                f'{len(self._topics)} topics, {self.message_count} messages)')
+
+
+def _log_time(m: RawMessage) -> int:
+    return m.log_time_ns
+
+
+def _chain(iters):
+    for it in iters:
+        yield from it
+
+
+def _split_index(path: Path):
+    stem = path.stem
+    head, _, tail = stem.rpartition('_')
+    return (head, int(tail)) if tail.isdigit() else (stem, -1)
