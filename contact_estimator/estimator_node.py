@@ -125,6 +125,7 @@ def _build_node_class():
             if p['diagnostics_period'] <= 0:
                 raise ValueError('parameter diagnostics_period must be > 0')
             self.counts = {r: 0 for r in REASONS}
+            self._last_log = {}
             self.received = 0
             self.estimated = 0
             self.inadmissible = 0
@@ -238,9 +239,13 @@ def _build_node_class():
 
         # ---------------------------------------------------------------- callbacks
         def _drop(self, reason: str, detail: str = ''):
+            """Count a dropped sample; log it (at most once per second and reason)."""
             self.counts[reason] += 1
-            self.get_logger().warning(f'dropped input ({reason}){": " + detail if detail else ""}',
-                                      throttle_duration_sec=1.0)
+            now = time.monotonic()
+            if now - self._last_log.get(reason, -1e9) >= 1.0:
+                self._last_log[reason] = now
+                self.get_logger().warning(f'dropped input ({reason}, {self.counts[reason]} so far)'
+                                          f'{": " + detail if detail else ""}')
 
         def on_state(self, msg):
             """One measured sample in, one estimate out (or one counted drop)."""
