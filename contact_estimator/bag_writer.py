@@ -158,6 +158,12 @@ class BagWriter:
     def __exit__(self, exc_type, exc, tb) -> None:
         self.close()
 
+    def flush(self) -> None:
+        """Finish the open chunk and hand everything written so far to the OS: if the process
+        dies afterwards, BagReader recovers the file up to here (no summary needed)."""
+        self._check_open()
+        self._file.mcap.flush()
+
     def close(self) -> None:
         """Finish the MCAP file(s) (summary, indexes) and write metadata.yaml."""
         if self._closed:
