@@ -164,7 +164,7 @@ def _graph_has(node, name, namespace='/'):
 
 
 def _run_nodes_and_stop(context, env, cwd, runs, join_timeout=45.0, exit_timeout=20.0):
-    """Start each run = (executable, extra ros args, probe node name, signal) as a subprocess,
+    """Start each run = (executable, arguments, node name, signal) as a subprocess,
     wait (bounded) until every probe node is in the ROS graph as seen from a test node, send each
     its signal, and require rc 0, no traceback, and the node gone from the graph."""
     import rclpy
@@ -175,10 +175,12 @@ def _run_nodes_and_stop(context, env, cwd, runs, join_timeout=45.0, exit_timeout
     executor.add_node(node)
     procs = []
     try:
-        for exe, extra, name, sig in runs:
+        already = [name for _, _, name, _ in runs if _graph_has(node, name)]
+        assert not already, f'nodes {already} are already in the graph before the start'
+        for exe, args, name, sig in runs:
             log_path = Path(cwd) / f'{name}.log'
             log = open(log_path, 'w')
-            cmd = [exe, '--ros-args', '-r', f'__node:={name}'] + list(extra)
+            cmd = [exe] + list(args)
             procs.append((subprocess.Popen(cmd, env=env, cwd=cwd, stdout=log,
                                            stderr=subprocess.STDOUT), log, log_path, name, sig))
         deadline = time.monotonic() + join_timeout
@@ -234,8 +236,12 @@ def test_ros2_run_emulation_estimator_in_graph_and_sigint(colcon_ws, installed_e
     in the isolated domain's graph, clean exit (rc 0) on SIGINT."""
     prefix, exe = _ros2run_executable_path(PACKAGE, 'estimator', installed_env['AMENT_PREFIX_PATH'])
     assert Path(prefix).resolve() == _installed_prefix(colcon_ws).resolve()
+    # The README's command: the installed parameter file (keyed by the node name).
+    params = Path(prefix) / 'share' / PACKAGE / 'config' / 'estimator.yaml'
+    assert params.is_file(), f'{params} not installed'
     _run_nodes_and_stop(rclpy_context, installed_env, tmp_path,
-                        [(exe, [], 'ros2run_probe_estimator', signal.SIGINT)])
+                        [(exe, ['--ros-args', '--params-file', str(params)], 'contact_estimator',
+                          signal.SIGINT)])
 
 
 def test_ros2_run_emulation_replay_and_recorder_sigterm_sigint(installed_env, rclpy_context,
@@ -246,8 +252,10 @@ def test_ros2_run_emulation_replay_and_recorder_sigterm_sigint(installed_env, rc
     _, replay = _ros2run_executable_path(PACKAGE, 'replay', ament)
     _, recorder = _ros2run_executable_path(PACKAGE, 'recorder', ament)
     _run_nodes_and_stop(rclpy_context, installed_env, tmp_path, [
-        (replay, ['-p', 'loop:=true'], 'ros2run_probe_replay', signal.SIGTERM),
-        (recorder, ['-p', f'output:={tmp_path / "bag"}'], 'ros2run_probe_recorder', signal.SIGINT),
+        (replay, ['--ros-args', '-r', '__node:=ros2run_probe_replay', '-p', 'loop:=true'],
+         'ros2run_probe_replay', signal.SIGTERM),
+        (recorder, ['--ros-args', '-r', '__node:=ros2run_probe_recorder',
+                    '-p', f'output:={tmp_path / "bag"}'], 'ros2run_probe_recorder', signal.SIGINT),
     ])
     _, trainer = _ros2run_executable_path(PACKAGE, 'trainer', ament)
     proc = subprocess.run([trainer, '--help'], env=installed_env, cwd=tmp_path,
