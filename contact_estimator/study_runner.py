@@ -97,6 +97,15 @@ def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> d
             'versions': {k: vers[k] for k in ('contact_estimator', 'torch')}}
 
 
+def study_hash(cfg: dict):
+    """(config hash, resolved training config, dataset config, materials) of a study config."""
+    dataset_cfg = load_yaml(cfg.get('dataset_config', 'dataset'))
+    materials = load_materials(cfg.get('materials_config', 'materials'))
+    training_cfg = resolve_training_config(cfg['training'])
+    return (config_hash(hash_basis(cfg, training_cfg, dataset_cfg, materials)), training_cfg,
+            dataset_cfg, materials)
+
+
 # ----------------------------------------------------------------------------- the grid
 def cell_id(c: dict) -> str:
     return (f"{c['density']}_n{c['noise']:g}_{c['scope']}_{c['method']}_{c['collocation']}"
@@ -374,10 +383,7 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
     workers = int(workers if workers is not None else cfg.get('workers', 2))
     if workers < 1:
         raise ValueError(f'--workers must be >= 1, got {workers}')
-    dataset_cfg = load_yaml(cfg.get('dataset_config', 'dataset'))
-    materials = load_materials(cfg.get('materials_config', 'materials'))
-    training_cfg = resolve_training_config(cfg['training'])
-    chash = config_hash(hash_basis(cfg, training_cfg, dataset_cfg, materials))
+    chash, training_cfg, dataset_cfg, materials = study_hash(cfg)
     cells = expand_cells(cfg)
     path = out_dir / 'results.json'
     results = load_results(path)
@@ -508,7 +514,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="apply the config's `quick` preset (tiny grid, few epochs, 1 seed)")
     p.add_argument('--workers', type=int, default=None,
                    help='parallel worker processes (default: `workers` of the config, 2)')
-    p.add_argument('--out', required=True, help='report folder, e.g. reports/<name>/')
+    p.add_argument('--out', default='reports/study',
+                   help='report folder, e.g. reports/<name>/ (default %(default)s)')
+    p.add_argument('--list-cells', action='store_true',
+                   help='print the cells of the grid (and which are done in --out) and exit')
     p.add_argument('--seeds', type=int, nargs='+', default=None,
                    help='override the grid seeds (e.g. --seeds 0 for a 1-seed subset)')
     p.add_argument('--report-only', action='store_true',
@@ -525,6 +534,16 @@ def main(argv: Optional[List[str]] = None) -> int:
         if args.seeds is not None:
             cfg['grid']['seeds'] = list(args.seeds)
         out_dir = Path(args.out)
+        if args.list_cells:
+            existing = load_results(out_dir / 'results.json') or {}
+            same = existing.get('config_hash') == study_hash(cfg)[0]
+            done = {k for k, v in (existing.get('cells') or {}).items()
+                    if same and v.get('status') == 'ok'}
+            cells = expand_cells(cfg)
+            for c in cells:
+                print(f"{c['id']}{'  (done)' if c['id'] in done else ''}")
+            print(f'{len(cells)} cells, {len(done & {c["id"] for c in cells})} done in {out_dir}')
+            return 0
         if args.report_only:
             results = load_results(out_dir / 'results.json')
             if results is None:

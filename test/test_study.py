@@ -147,3 +147,67 @@ def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
     assert study_runner.main(['--config', str(path), '--out', str(tmp_path / 'o')]) == 2
     assert 'transformer' in capsys.readouterr().err
     assert study_runner.main(['--report-only', '--out', str(tmp_path / 'nothing')]) == 2
+
+
+# ----------------------------------------------------------------------------- verdict logic
+def _synthetic_results(mae, viol, zs_gap, ude_err, seeds=(0, 1, 2)):
+    """results.json-shaped dict from per-(density, scope, method) values (noise 0.01, paper coll)."""
+    cfg = load_yaml('study')
+    cfg['materials'] = [m.to_dict() for m in load_materials()]
+    recs = []
+
+    def rec(density, scope, method, coll, metric, value, seed, material=None):
+        recs.append({'cell': f'{density}_{scope}_{method}_{coll}_s{seed}', 'config_hash': 'h',
+                     'kind': 'ablation', 'density': density, 'noise': 0.01, 'scope': scope,
+                     'method': method, 'collocation': coll, 'seed': seed, 'material': material,
+                     'metric': metric, 'value': value})
+    for (density, scope, method), value in mae.items():
+        coll = 'none' if method == 'data' else 'paper'
+        for i, seed in enumerate(seeds):
+            jitter = 1 + 0.01 * (i - 1)
+            rec(density, scope, method, coll, 'mae_delta', value * jitter, seed)
+            rec(density, scope, method, coll, 'violation_rate', viol[method] * jitter, seed)
+            rec(density, scope, method, coll, 'violation_rate_truth', 0.002, seed)
+            rec(density, scope, method, coll, 'zs_gap_nmae_delta', zs_gap, seed)
+    for seed in seeds:
+        rec('dense', 'interp', 'ude', 'paper', 'mae_delta', 0.01, seed)
+        for m in cfg['materials']:
+            rec('dense', 'interp', 'ude', 'paper', 'ude_rel_err', ude_err[m['split']], seed,
+                m['name'])
+    return {'config_hash': 'h', 'config': cfg, 'records': recs, 'cells': {}}
+
+
+def _grid(values):
+    return {(d, s, m): values[(d, s)][m] for d in ('dense', 'sparse') for s in ('interp', 'extrap')
+            for m in ('data', 'pinn', 'pinn_penalty')}
+
+
+def test_verdicts_follow_the_measured_numbers():
+    from contact_estimator.study_report import Results, build_report, verdicts
+    paper_like = _grid({('dense', 'interp'): {'data': 1.0, 'pinn': 0.95, 'pinn_penalty': 0.97},
+                        ('sparse', 'interp'): {'data': 2.0, 'pinn': 1.4, 'pinn_penalty': 1.45},
+                        ('dense', 'extrap'): {'data': 3.0, 'pinn': 3.0, 'pinn_penalty': 3.05},
+                        ('sparse', 'extrap'): {'data': 4.0, 'pinn': 4.1, 'pinn_penalty': 4.1}})
+    res = _synthetic_results(paper_like, {'data': 0.03, 'pinn': 0.02, 'pinn_penalty': 0.007},
+                             zs_gap=0.03, ude_err={'train': 0.05, 'zero_shot': 0.12})
+    got = {v['claim']: v['status'] for v in verdicts(Results(res))}
+    assert got == {'sparse': 'reproduced', 'penalty': 'reproduced', 'zero_shot': 'reproduced',
+                   'extrap': 'reproduced', 'ude': 'reproduced'}
+    # penalty: (0.02 - 0.007) / 0.02 = 65 % reduction appears in the measured text
+    pen = next(v for v in verdicts(Results(res)) if v['claim'] == 'penalty')
+    assert '65.0 %' in pen['measured']
+    assert 'reproduced' in build_report(res)
+
+    opposite = _grid({('dense', 'interp'): {'data': 1.0, 'pinn': 0.5, 'pinn_penalty': 0.5},
+                      ('sparse', 'interp'): {'data': 2.0, 'pinn': 2.2, 'pinn_penalty': 2.2},
+                      ('dense', 'extrap'): {'data': 3.0, 'pinn': 1.5, 'pinn_penalty': 1.5},
+                      ('sparse', 'extrap'): {'data': 4.0, 'pinn': 2.0, 'pinn_penalty': 2.0}})
+    res = _synthetic_results(opposite, {'data': 0.03, 'pinn': 0.02, 'pinn_penalty': 0.025},
+                             zs_gap=0.6, ude_err={'train': 0.5, 'zero_shot': 0.9})
+    got = {v['claim']: v['status'] for v in verdicts(Results(res))}
+    assert got == {'sparse': 'refuted', 'penalty': 'refuted', 'zero_shot': 'refuted',
+                   'extrap': 'refuted', 'ude': 'refuted'}
+    res = _synthetic_results(paper_like, {'data': 0.03, 'pinn': 0.02, 'pinn_penalty': 0.014},
+                             zs_gap=0.1, ude_err={'train': 0.1, 'zero_shot': 0.4})
+    got = {v['claim']: v['status'] for v in verdicts(Results(res))}
+    assert got['penalty'] == 'partly' and got['zero_shot'] == 'partly' and got['ude'] == 'partly'
