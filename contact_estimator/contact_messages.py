@@ -19,16 +19,7 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-STATE_NAMES = ('delta', 'v', 'z')
-FRAME_ID = 'contact'
-KINDS = {
-    'measured_state': 'sensor_msgs/msg/JointState',
-    'true_state': 'sensor_msgs/msg/JointState',
-    'applied_force': 'geometry_msgs/msg/WrenchStamped',
-    'true_wrench': 'geometry_msgs/msg/WrenchStamped',
-    'descriptor': 'diagnostic_msgs/msg/DiagnosticStatus',
-}
-DESCRIPTOR_FIELDS = ('k', 'c_n', 'sigma0', 'mu', 'v_s', 'split')
+from .contact_topics import DEFAULT_ONSET_NS, FRAME_ID, KINDS, STATE_NAMES, descriptor_msg  # noqa: F401
 
 
 def contact_topic(material: str, kind: str, prefix: str = '/contact') -> str:
@@ -109,15 +100,12 @@ def admissibility(stamp_ns: int, margin: float, admissible: bool, bound: float,
 
 
 def descriptor_status(material):
-    """DiagnosticStatus announcing a Material (name, KeyValue k, c_n, sigma0, mu, v_s, split)."""
+    """DiagnosticStatus announcing a Material: the same content contact_topics writes into bags."""
     from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
-    msg = DiagnosticStatus()
-    msg.level = DiagnosticStatus.OK
-    msg.name = material.name
-    msg.message = 'contact material descriptor'
-    msg.hardware_id = str(material.id if material.id is not None else '')
-    msg.values = [KeyValue(key=key, value=repr(float(getattr(material, key))) if key != 'split'
-                           else str(material.split)) for key in DESCRIPTOR_FIELDS]
+    d = descriptor_msg(material)
+    msg = DiagnosticStatus(level=bytes([d['level']]), name=d['name'], message=d['message'],
+                           hardware_id=d['hardware_id'])
+    msg.values = [KeyValue(key=kv['key'], value=kv['value']) for kv in d['values']]
     return msg
 
 

@@ -8,7 +8,8 @@ source:=bag        every topic of `bag_path` (bag directory, split bags, or a ba
                    recorded type and QoS, in log-time order, recorded timing scaled by `rate`; the stored
                    CDR bytes are published as they are. Topics whose type is not installed, or not CDR,
                    are skipped with a warning.
-stamp_mode         keep:  header stamps as recorded (synthetic: the sample time t, i.e. epoch + t);
+stamp_mode         keep:  header stamps as recorded (synthetic: onset + t with the fixed onset epoch
+                          of generated bags, 1.7e9 s, so a synthetic stream equals the generated bag);
                    shift: every stamp moved by one constant so the stream starts now (intervals kept,
                           so `t = stamp - first stamp` stays the sample time at any rate);
                    now:   each message stamped with its publish time.
@@ -107,14 +108,15 @@ class SyntheticSource:
                  descriptor_status(s.material)) for s in self.data.series]
 
     def events(self) -> Iterator[Event]:
-        from .contact_messages import contact_topic, joint_state, seconds_to_ns, wrench_stamped
+        from .contact_messages import (DEFAULT_ONSET_NS, contact_topic, joint_state, seconds_to_ns,
+                                       wrench_stamped)
         from .physics import contact_forces
         n = len(self.data.series[0].t)
         t0 = self.data.series[0].t[0]
         for i in range(n):
             for s in self.data.series:
                 m = s.material
-                stamp = seconds_to_ns(s.t[i])
+                stamp = DEFAULT_ONSET_NS + seconds_to_ns(s.t[i])
                 offset = seconds_to_ns(s.t[i] - t0)
                 f_n, f_t = contact_forces(s.true_state[i], m.k, m.sigma0)
                 fid = self.frame_id
