@@ -3,9 +3,10 @@
 # (contact_estimator.training.training_config(preset=...)). A checkpoint stores the fully
 # resolved config (without `presets`) and its hash.
 runtime:
-  # torch intra-op threads while training (null: leave torch's setting alone). Results are
+  # torch intra-op threads while training (null: leave torch's setting alone). 1 by default:
+  # on a busy 2-core machine 2 threads were ~25x slower (OpenMP barriers, measured). Results are
   # deterministic for a given seed *and* thread count (CPU matmul blocking depends on threads).
-  threads: 2
+  threads: 1
   deterministic: true
 architecture:
   embedding:
@@ -25,6 +26,12 @@ architecture:
   state:
     hidden: [256, 256, 96, 64, 32]
     activation: swish
+  output:
+    # delta = a_delta s_delta(e) u, v = a_v s_v(e) u (u = tanh output, s = scaling net,
+    # a = data scaler initialised to amplitude_factor * max|y_train|, frozen after stage 1);
+    # z = z_factor * v_s * u (|z| <= v_s for the reduced LuGre model from z(0) = 0)
+    amplitude_factor: 2.0
+    z_factor: 1.2
   ude:
     hidden: [32, 16]
     s0: 100.0              # log s initialised to log(100)
@@ -36,6 +43,8 @@ loss:
   physics:
     dt: 0.01               # central-difference step [s]
     mass: null             # null: physics.mass of config/dataset.yaml
+    # total = data + weight * sum_i lambda_i MSE(R_i / scale_i) (+ penalty); lambda_i adaptive
+    weight: 100.0          # residuals are normalised by 2x max amplitudes: x100 balances them with the data loss
     # residuals are made dimensionless per row: R1, R3 / (model's v scale), R2 / (k * model's delta scale)
     adaptive:
       beta: 0.95
@@ -93,7 +102,7 @@ presets:
     architecture:
       state: {hidden: [64, 64, 32]}
     schedule:
-      stage1: {epochs: 150, lr: 3.0e-3, patience: 60}
-      stage2: {epochs: 150, lr: 1.0e-3}
-      stage3: {max_iter: 40}
+      stage1: {epochs: 200, lr: 3.0e-3, patience: 60}
+      stage2: {epochs: 200, lr: 1.0e-3}
+      stage3: {max_iter: 200}
       ude_g: {epochs: 200, lr: 2.0e-2}

@@ -8,10 +8,11 @@
 - `FourierTime`: 11 features [t/t_scale, sin(w_1 t), cos(w_1 t), ..., sin(w_5 t), cos(w_5 t)].
 - `StateNet`: [embedding, phi(t)] -> 256-256-96-64-32 swish -> linear(3) -> tanh -> u in (-1, 1)^3.
 - `ContactNet`: the whole predictor. Physical state:
-      delta = a_delta * s_delta(e) * u_delta,  v = a_v * s_v(e) * u_v,  z = v_s * u_z
-  a = the data scaler (per channel, initialised to max |y| of the training targets, trainable in
-  stage 1, frozen afterwards); s(e) = scaling net; z is scaled by the material's v_s (a descriptor)
-  because |z| <= v_s holds for the reduced LuGre model started at z = 0.
+      delta = a_delta * s_delta(e) * u_delta,  v = a_v * s_v(e) * u_v,  z = z_factor * v_s * u_z
+  a = the data scaler (per channel, initialised to amplitude_factor * max |y| of the training
+  targets, trainable in stage 1, frozen afterwards); s(e) = scaling net; z is scaled by
+  z_factor * v_s of the material (a descriptor) because |z| <= v_s holds for the reduced LuGre
+  model started at z = 0 (z_factor 1.2 keeps the tanh out of saturation in the sliding regime).
 - `UDEDamping`: g_theta(v, e) = v * s * softplus(h_theta(e)), s = exp(log_s0) learnable,
   h: 32-16-1 (swish, swish, linear). Linear in v by construction.
 """
@@ -158,6 +159,10 @@ class ContactNet(nn.Module):
                               st.get('activation', 'swish'))
         # data scaler: log of the per-channel amplitude of delta and v (trainable in stage 1 only)
         self.log_amp = nn.Parameter(torch.zeros(2))
+        out = arch.get('output', {})
+        # headroom so that the tanh is not driven into saturation at the extremes of the data
+        self.amplitude_factor = float(out.get('amplitude_factor', 2.0))
+        self.z_factor = float(out.get('z_factor', 1.2))
         self.g = None
         if ude:
             u = arch.get('ude', {})
@@ -168,7 +173,7 @@ class ContactNet(nn.Module):
         """Per-material embedding (M, D) and physical output scales (M, 3) for descriptors (M, 4)."""
         e = self.embedding(descriptors)
         s = self.scaling(e) * torch.exp(self.log_amp)
-        scale = torch.cat([s, descriptors[:, 3:4]], dim=1)   # z scaled by v_s
+        scale = torch.cat([s, self.z_factor * descriptors[:, 3:4]], dim=1)   # z scaled by v_s
         return e, scale
 
     def forward_rows(self, e_rows, scale_rows, t):

@@ -52,10 +52,33 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--collocation', choices=COLLOCATIONS, default=None,
                    help='physics collocation points (default: the config, "paper")')
     p.add_argument('--threads', type=int, default=None, help='torch threads (default: the config)')
+    p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                   help='override a training config entry, e.g. schedule.stage1.epochs=50 '
+                        '(VALUE parsed as YAML; repeatable)')
+    p.add_argument('--on-invalid', choices=('raise', 'drop'), default='raise',
+                   help='NaN/Inf samples or non-monotonic stamps in the bag: fail (default) or '
+                        'drop them (counted, logged and kept in the provenance)')
     p.add_argument('--out', required=True, help='checkpoint path to write (model.pt)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     p.add_argument('--version', action='version', version=f'contact_estimator {__version__}')
     return p
+
+
+def parse_overrides(items) -> dict:
+    import yaml
+    out = {}
+    for item in items:
+        if '=' not in item:
+            raise ValueError(f'--set expects KEY=VALUE, got {item!r}')
+        key, value = item.split('=', 1)
+        parts = [k for k in key.strip().split('.') if k]
+        if not parts:
+            raise ValueError(f'--set: empty key in {item!r}')
+        node = out
+        for k in parts[:-1]:
+            node = node.setdefault(k, {})
+        node[parts[-1]] = yaml.safe_load(value)
+    return out
 
 
 def main(argv=None) -> int:
@@ -76,7 +99,7 @@ def _run(args) -> int:
     if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
     dataset_cfg = load_yaml(args.dataset_config or 'dataset')
-    cfg = training_config(args.preset, path=args.config)
+    cfg = training_config(args.preset, path=args.config, overrides=parse_overrides(args.set))
     if args.threads is not None:
         cfg.setdefault('runtime', {})['threads'] = int(args.threads)
     collocation = args.collocation or cfg.get('collocation', {}).get('default', 'paper')
@@ -85,7 +108,10 @@ def _run(args) -> int:
         bag = Path(args.bag)
         if not bag.exists():
             raise FileNotFoundError(f'bag not found: {bag}')
-        data = ContactData.from_bag(bag)
+        data = ContactData.from_bag(bag, on_invalid=args.on_invalid)
+        dropped = data.source.get('dropped') if isinstance(data.source, dict) else None
+        if dropped:
+            logging.warning('dropped invalid samples while reading %s: %s', bag, dropped)
         provenance = {'kind': 'bag', 'bag_path': str(bag.resolve()), 'bag_sha256': bag_sha256(bag),
                       'reader_source': data.source}
     else:

@@ -158,6 +158,7 @@ class _Objective:
         self.pen = dict(lambda_ineq=float(pen.get('lambda_ineq', 0.5)),
                         lambda_friction=float(pen.get('lambda_friction', 1.5)),
                         lambda_neg=float(pen.get('lambda_neg', 0.02)))
+        self.phys_weight = float(loss.get('physics', {}).get('weight', 1.0))
         ad = loss.get('physics', {}).get('adaptive', {})
         bounds = AdaptiveResidualWeights().bounds
         bounds.update({k: tuple(float(x) for x in v) for k, v in (ad.get('bounds') or {}).items()})
@@ -217,7 +218,7 @@ class _Objective:
         total = out['data'] + self.con_weight * out['contrastive']
         for name in RESIDUAL_NAMES:
             out[name] = res[name].pow(2).mean()
-            total = total + w[name] * out[name]
+            total = total + self.phys_weight * w[name] * out[name]
         if penalty:
             f_n = k * s_0[:, 0] / f_scale
             f_t = p.sigma0[c.mi] * s_0[:, 2] / f_scale
@@ -457,7 +458,7 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
         net.embedding.normalizer.mean.copy_(mean)
         net.embedding.normalizer.std.copy_(std)
         with torch.no_grad():
-            net.log_amp.copy_(torch.log(prob.amp0))
+            net.log_amp.copy_(torch.log(prob.amp0 * net.amplitude_factor))
         obj = _Objective(net, prob, method, cfg)
         physics = method in PHYSICS_METHODS
         penalty = method == 'pinn_penalty'

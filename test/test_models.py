@@ -187,8 +187,8 @@ def test_predict_shapes_forces_and_backends_agree():
     desc = {'k': mat.k, 'sigma0': mat.sigma0, 'mu': mat.mu, 'v_s': mat.v_s}
     np.testing.assert_array_equal(model.predict(desc, t).delta, p.delta)
     np.testing.assert_array_equal(model.predict('material_4', t).delta, p.delta)
-    # |z| <= v_s by construction of the output scaling
-    assert np.all(np.abs(p.z) <= mat.v_s + 1e-9)
+    # |z| <= z_factor v_s by construction of the output scaling
+    assert np.all(np.abs(p.z) <= 1.2 * mat.v_s + 1e-9)
 
 
 def test_predict_rejects_bad_input():
