@@ -1,0 +1,119 @@
+"""Benchmark of model training and inference.
+
+quick=False: every method ('data', 'pinn', 'pinn_penalty', 'ude') trained with the full paper
+             schedule (config/training.yaml, base) on the full synthetic study data (10 materials,
+             dense, noise 0.01, interp, seed 0, paper collocation), one after another in this process.
+quick=True : the `quick` preset on a 4-material, 2-second data set (a smoke run, not for reporting).
+Reported per model: wall time of the whole schedule and of each stage, epochs / L-BFGS iterations
+run and why L-BFGS stopped, converged residual weights, UDE c_n recovery; the baseline in the same
+run is the data-only model (ratio = model time / data-only time). Goal (issue 4): <= 30 s per model.
+Inference: single-sample ContactModel.predict latency (numpy and torch backends; goal <= 50 us)
+and a 501-sample batch, against a bare torch forward of the same net in the same run.
+"""
+import time
+
+import numpy as np
+import torch
+
+from ..config import deep_update, load_yaml
+from ..dataset import build_dataset, synthetic_contact_data
+from ..materials import load_materials
+from ..training import METHODS, train_model, training_config
+
+GOAL_TRAIN_S = 30.0
+GOAL_PREDICT_US = 50.0
+
+
+def _data(quick: bool):
+    mats = load_materials()
+    dcfg = load_yaml('dataset')
+    if quick:
+        mats = [m for m in mats if m.name in ('material_1', 'material_4', 'material_7', 'material_3')]
+        dcfg = deep_update(dcfg, {'time': {'t_end': 2.0}})
+    data = synthetic_contact_data(mats, dcfg)
+    return build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+
+
+def _nmae(model, ds, samples):
+    errs = []
+    for i, mat in enumerate(ds.materials):
+        sel = samples.material_index == i
+        if np.any(sel):
+            pred = model.predict(mat, samples.t[sel]).state()
+            truth = samples.y_true[sel]
+            errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
+    return [round(float(x), 4) for x in np.mean(errs, axis=0)] if errs else None
+
+
+def _latency_us(fn, n):
+    fn()
+    times = np.empty(n)
+    for i in range(n):
+        t0 = time.perf_counter()
+        fn()
+        times[i] = time.perf_counter() - t0
+    return {'median_us': round(float(np.median(times)) * 1e6, 2),
+            'p90_us': round(float(np.percentile(times, 90)) * 1e6, 2)}
+
+
+def run(quick: bool = False) -> dict:
+    ds = _data(quick)
+    cfg = training_config('quick' if quick else 'paper')
+    out = {'preset': cfg.get('preset'), 'threads': cfg.get('runtime', {}).get('threads'),
+           'n_train': len(ds.train), 'n_materials': len(ds.materials), 'collocation': 'paper',
+           'models': {}}
+    models = {}
+    for method in METHODS:
+        t0 = time.perf_counter()
+        model = train_model(ds, method, cfg, seed=0, collocation='paper', progress=False)
+        wall = time.perf_counter() - t0
+        h = model.history
+        rec = {'wall_s': round(wall, 3),
+               'stage_s': {k: round(h[k].get('seconds', 0.0), 3)
+                           for k in ('stage1', 'stage2', 'stage3', 'ude_g') if k in h},
+               'stage1_epochs': h['stage1'].get('epochs_run'),
+               'stage1_early_stop': h['stage1'].get('stopped_early'),
+               'stage2_epochs': h['stage2'].get('epochs_run'),
+               'lbfgs_iters': h['stage3'].get('n_iter'), 'lbfgs_evals': h['stage3'].get('func_evals'),
+               'lbfgs_stop': h['stage3'].get('stop_reason'),
+               'val_loss': h.get('val_loss'), 'test_nmae': _nmae(model, ds, ds.test),
+               'zero_shot_nmae': _nmae(model, ds, ds.zero_shot),
+               'goal_met': wall <= GOAL_TRAIN_S}
+        if 'residual_weights' in h:
+            rec['residual_weights'] = {k: round(v, 4) for k, v in h['residual_weights'].items()}
+        if method == 'ude':
+            rec['ude_recovery'] = {m.name: {'c_n_true': m.c_n,
+                                            'c_n_hat': round(model.recover_c_n(m)['c_n_hat'], 2)}
+                                   for m in ds.materials}
+        out['models'][method] = rec
+        models[method] = model
+    base = out['models']['data']['wall_s']
+    for rec in out['models'].values():
+        rec['ratio_vs_data'] = round(rec['wall_s'] / base, 3) if base > 0 else None
+    # inference latency
+    model = models['pinn']
+    mat = ds.materials[0]
+    n = 2000 if quick else 20000
+    t_grid = np.linspace(0.0, 5.0, 501)
+    net = model.net
+    with torch.no_grad():
+        e, scale = net.material_terms(torch.tensor(mat.descriptor(), dtype=torch.float32).reshape(1, 4))
+    one = torch.tensor([1.234])
+
+    def bare_torch():
+        with torch.no_grad():
+            return net.forward_rows(e, scale, one)
+
+    out['inference'] = {
+        'single_numpy': _latency_us(lambda: model.predict(mat, 1.234), n),
+        'single_torch': _latency_us(lambda: model.predict(mat, 1.234, backend='torch'), n // 4),
+        'baseline_bare_torch_forward': _latency_us(bare_torch, n // 4),
+        'batch501_numpy': _latency_us(lambda: model.predict(mat, t_grid), n // 20),
+        'batch501_torch': _latency_us(lambda: model.predict(mat, t_grid, backend='torch'), n // 20),
+    }
+    inf = out['inference']
+    inf['ratio_numpy_vs_bare_torch'] = round(inf['single_numpy']['median_us']
+                                             / inf['baseline_bare_torch_forward']['median_us'], 3)
+    inf['goal_met'] = inf['single_numpy']['median_us'] <= GOAL_PREDICT_US
+    out['goal_met'] = all(r['goal_met'] for r in out['models'].values()) and inf['goal_met']
+    return out

@@ -1,0 +1,148 @@
+"""Training: PINN vs data-only on sparse data, UDE c_n recovery, bag -> train -> save -> load.
+
+Small data (3 training materials + 1 held-out, 2 s of contact) and the `quick` preset keep this
+file fast; errors are measured against the physics ground truth (y_true), never hard-coded.
+"""
+import hashlib
+
+import numpy as np
+import pytest
+
+from contact_estimator.config import deep_update, load_yaml
+from contact_estimator.contact_model import ContactModel
+from contact_estimator.contact_topics import write_contact_bag
+from contact_estimator.dataset import ContactData, build_dataset, synthetic_contact_data
+from contact_estimator.materials import load_materials
+from contact_estimator.trainer_cli import main as trainer_main
+from contact_estimator.training import train_model, training_config
+
+NAMES = ('material_1', 'material_4', 'material_7', 'material_3')
+
+
+@pytest.fixture(scope='module')
+def small():
+    mats = [m for m in load_materials() if m.name in NAMES]
+    dcfg = deep_update(load_yaml('dataset'), {'time': {'t_end': 2.0}})
+    return synthetic_contact_data(mats, dcfg), dcfg
+
+
+def nmae(model, ds, samples):
+    """Mean over materials of MAE / std(truth), per channel (delta, v, z)."""
+    errs = []
+    for i, mat in enumerate(ds.materials):
+        sel = samples.material_index == i
+        if np.any(sel):
+            pred = model.predict(mat, samples.t[sel]).state()
+            truth = samples.y_true[sel]
+            errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
+    return np.mean(errs, axis=0)
+
+
+def test_pinn_beats_data_only_on_sparse_data(small):
+    data, dcfg = small
+    ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    cfg = training_config('quick')
+    data_model = train_model(ds, 'data', cfg, seed=0, collocation='dense', progress=False)
+    pinn = train_model(ds, 'pinn', cfg, seed=0, collocation='dense', progress=False)
+    err_data = nmae(data_model, ds, ds.test)
+    err_pinn = nmae(pinn, ds, ds.test)
+    print('sparse test nMAE data', err_data, 'pinn', err_pinn)
+    # delta and v: the channels the physics (R1, R2) pins down
+    # measured (seed 0, torch 2.13 CPU): data [0.093 0.166 0.126], pinn [0.020 0.067 0.062]
+    assert err_pinn[:2].mean() < 0.7 * err_data[:2].mean(), (err_pinn, err_data)
+    h = pinn.history
+    assert set(h['residual_weights']) == {'r1', 'r2', 'r3'}
+    assert h['residual_weights']['r1'] == pytest.approx(1.0, rel=1e-3)
+    assert 0.15 <= h['residual_weights']['r2'] <= 0.40
+    assert h['stage3']['stop_reason'] and h['stage3']['n_iter'] > 0
+    assert h['stage2']['weights_trace'] and 'r2' in h['stage2']['components']
+    assert 'penalty' not in h['stage2']['components']
+    assert data_model.history['stage2']['components'].keys() == {'data', 'contrastive'}
+
+
+def test_ude_recovers_damping_of_training_materials(small):
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.0, 'interp', seed=0, dataset_cfg=dcfg)
+    model = train_model(ds, 'ude', training_config('quick'), seed=0, collocation='paper',
+                        progress=False)
+    rec = {m.name: model.recover_c_n(m) for m in ds.train_materials}
+    print({k: (round(r['c_n_hat'], 2), r['c_n_true']) for k, r in rec.items()})
+    # stated tolerance on the quick schedule, noiseless dense data: 5 % for material_1 / material_4,
+    # 15 % for every training material (measured: 1.0 %, 2.1 %, 8.0 % for materials 1, 4, 7)
+    for name in ('material_1', 'material_4'):
+        assert rec[name]['rel_error'] < 0.05, rec[name]
+    assert all(r['rel_error'] < 0.15 for r in rec.values()), rec
+    assert model.history['ude_g']['epochs'] > 0
+    # c_n is nowhere in the model's inputs: the checkpointed weights are the same for any c_n table
+    assert 'c_n' not in str(model.net)
+
+
+def _sha256(path):
+    h = hashlib.sha256()
+    files = sorted(p for p in path.rglob('*') if p.is_file())
+    for f in files:
+        h.update(str(f.relative_to(path)).encode() + b'\0' + f.read_bytes())
+    return h.hexdigest()
+
+
+def test_bag_train_save_load_identical_and_cli(small, tmp_path):
+    data, dcfg = small
+    bag = write_contact_bag(tmp_path / 'contact_bag', data)
+    read = ContactData.from_bag(bag)
+    assert [m.name for m in read.materials] == [m.name for m in data.materials]
+    overrides = {'schedule': {'stage1': {'epochs': 30}, 'stage2': {'epochs': 20},
+                              'stage3': {'max_iter': 10}}}
+    cfg = training_config('quick', overrides=overrides)
+    ds = build_dataset(read, 'sparse', None, 'interp', seed=3, dataset_cfg=dcfg)
+    model = train_model(ds, 'pinn_penalty', cfg, seed=3, progress=False)
+    assert 'penalty' in model.history['stage2']['components']
+    path = model.save(tmp_path / 'model.pt', provenance={'bag': str(bag)})
+    loaded = ContactModel.load(path, expected_config=model.config)
+    t = np.linspace(0.0, 2.0, 77)
+    for mat in read.materials:
+        a, b = model.predict(mat, t), loaded.predict(mat, t)
+        for field in ('delta', 'v', 'z', 'f_n', 'f_t', 'margin', 'admissible'):
+            np.testing.assert_array_equal(getattr(a, field), getattr(b, field))
+    with pytest.raises(ValueError, match='schedule.stage1.epochs'):
+        ContactModel.load(path, expected_config=training_config('quick'))
+
+    # the CLI on the same bag, condition and seed trains the bit-identical model (deterministic)
+    out = tmp_path / 'cli.pt'
+    argv = ['--bag', str(bag), '--preset', 'quick', '--method', 'pinn_penalty', '--density', 'sparse',
+            '--scope', 'interp', '--seed', '3', '--out', str(out), '--no-progress',
+            '--set', 'schedule.stage1.epochs=30', '--set', 'schedule.stage2.epochs=20',
+            '--set', 'schedule.stage3.max_iter=10']
+    if dcfg['time']['t_end'] != load_yaml('dataset')['time']['t_end']:
+        cfg_path = tmp_path / 'dataset.yaml'
+        import yaml
+        cfg_path.write_text(yaml.safe_dump(dcfg))
+        argv += ['--dataset-config', str(cfg_path)]
+    assert trainer_main(argv) == 0
+    cli = ContactModel.load(out)
+    assert cli.method == 'pinn_penalty' and cli.config == model.config
+    np.testing.assert_array_equal(cli.predict('material_4', t).state(),
+                                  model.predict('material_4', t).state())
+    prov = cli.provenance
+    assert prov['kind'] == 'bag' and prov['bag_path'] == str(bag.resolve())
+    assert prov['bag_sha256'] == _sha256(bag)
+    assert prov['condition']['density'] == 'sparse' and prov['seed'] == 3
+    assert {m.name for m in cli.materials} == set(NAMES)
+    # a different seed gives a different model
+    assert trainer_main(argv[:argv.index('--seed')] + ['--seed', '4'] + argv[argv.index('--seed') + 2:]) == 0
+    assert not np.array_equal(ContactModel.load(out).predict('material_4', t).delta,
+                              model.predict('material_4', t).delta)
+
+
+def test_cli_bad_input(tmp_path, real_bags_dir, capsys):
+    base = ['--method', 'data', '--preset', 'quick', '--out', str(tmp_path / 'x.pt')]
+    assert trainer_main(['--bag', str(tmp_path / 'missing')] + base) == 2
+    assert 'bag not found' in capsys.readouterr().err
+    # a real rosbag2 bag without contact topics: the reader's error, propagated
+    assert trainer_main(['--bag', str(real_bags_dir / 'talker.mcap')] + base) == 2
+    err = capsys.readouterr().err
+    assert 'error' in err and 'contact' in err
+    assert trainer_main(['--synthetic', '--set', 'oops'] + base) == 2
+    assert 'KEY=VALUE' in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        trainer_main(['--synthetic', '--method', 'nope', '--out', 'x.pt'])
+    assert not (tmp_path / 'x.pt').exists()
