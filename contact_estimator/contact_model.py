@@ -143,6 +143,12 @@ class ContactModel:
 
     def _terms(self, material):
         """Cached (descriptor, embedding (D,), scale (3,), first-layer pre-activation (H,))."""
+        try:
+            hit = self._cache.get(material)
+        except TypeError:          # unhashable (a dict descriptor): key by its values
+            hit = None
+        if hit is not None:
+            return hit
         d = self._resolve(material)
         key = tuple(d.tolist())
         hit = self._cache.get(key)
@@ -158,6 +164,8 @@ class ContactModel:
             if len(self._cache) > 1024:
                 self._cache.clear()
             self._cache[key] = hit
+        if isinstance(material, (str, Material)):
+            self._cache[material] = hit
         return hit
 
     def _prepare_numpy(self):
@@ -173,46 +181,48 @@ class ContactModel:
         self._np = None
 
     # ------------------------------------------------------------------ prediction
-    def predict_state(self, material, t, backend: str = 'numpy') -> np.ndarray:
-        """State (N, 3) (or (3,) for scalar t) as float32."""
+    def _state(self, terms, t, backend):
         scalar = np.ndim(t) == 0
         t_arr = np.asarray(t, dtype=np.float32).reshape(-1)
         if not np.all(np.isfinite(t_arr)):
             raise ValueError('predict: t holds NaN/Inf')
-        d, e, scale, pre = self._terms(material)
+        _d, e, scale, pre = terms
         if backend == 'numpy':
             npd = self._np
             wt = t_arr[:, None] * npd['omegas']
             phi = np.concatenate([t_arr[:, None] / npd['t_scale'], np.sin(wt), np.cos(wt)], axis=1)
             layers = npd['state']
-            h = phi @ npd['w1_time'] + pre
-            h = layers[0][2](h)
+            h = layers[0][2](phi @ npd['w1_time'] + pre)
             for w, b, act in layers[1:]:
                 h = h @ w + b
                 if act is not None:
                     h = act(h)
-            state = (h * scale).astype(np.float32)
+            state = h * scale
         elif backend == 'torch':
             with torch.no_grad():
                 tt = torch.from_numpy(t_arr)
                 e_rows = torch.from_numpy(e).expand(len(t_arr), -1)
                 s_rows = torch.from_numpy(scale).expand(len(t_arr), -1)
-                state = self.net.forward_rows(e_rows, s_rows, tt).numpy().astype(np.float32)
+                state = self.net.forward_rows(e_rows, s_rows, tt).numpy()
         else:
             raise ValueError(f"backend must be 'numpy' or 'torch', got {backend!r}")
+        state = state.astype(np.float32, copy=False)
         return state[0] if scalar else state
 
+    def predict_state(self, material, t, backend: str = 'numpy') -> np.ndarray:
+        """State (N, 3) (or (3,) for scalar t) as float32."""
+        return self._state(self._terms(material), t, backend)
+
     def predict(self, material, t, backend: str = 'numpy') -> Prediction:
-        state = self.predict_state(material, t, backend)
-        d = self._resolve(material).astype(np.float32)
-        k, sigma0, mu = d[0], d[1], d[2]
-        delta, v, z = state[..., 0], state[..., 1], state[..., 2]
-        f_n = (k * delta).astype(np.float32)
-        f_t = (sigma0 * z).astype(np.float32)
-        margin = (mu * np.abs(f_n) - np.abs(f_t)).astype(np.float32)
-        admissible = np.abs(f_t) <= mu * np.abs(f_n) + np.float32(CONE_EPSILON)
-        return Prediction(np.asarray(delta), np.asarray(v), np.asarray(z), np.asarray(f_n),
-                          np.asarray(f_t), np.asarray(margin), np.asarray(admissible))
+        terms = self._terms(material)
+        state = self._state(terms, t, backend)
+        k, sigma0, mu = terms[0][0], terms[0][1], terms[0][2]
+        f_n = k * state[..., 0]
+        f_t = sigma0 * state[..., 2]
+        abs_fn_mu = mu * np.abs(f_n)
+        abs_ft = np.abs(f_t)
+        return Prediction(state[..., 0], state[..., 1], state[..., 2], f_n, f_t,
+                          abs_fn_mu - abs_ft, abs_ft <= abs_fn_mu + np.float32(CONE_EPSILON))
 
     # ------------------------------------------------------------------ UDE
     def _require_ude(self):
