@@ -100,6 +100,10 @@ def _run(args) -> int:
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
     dataset_cfg = load_yaml(args.dataset_config or 'dataset')
     cfg = training_config(args.preset, path=args.config, overrides=parse_overrides(args.set))
+    phys = cfg.setdefault('loss', {}).setdefault('physics', {})
+    if args.dataset_config and phys.get('mass') is None:
+        # the residuals must use the mass of the data's own protocol file
+        phys['mass'] = float(dataset_cfg.get('physics', {}).get('mass', 1.0))
     if args.threads is not None:
         cfg.setdefault('runtime', {})['threads'] = int(args.threads)
     collocation = args.collocation or cfg.get('collocation', {}).get('default', 'paper')

@@ -446,7 +446,6 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
     if collocation not in COLLOCATIONS:
         raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
     cfg = resolve_config(train_cfg)
-    cfg.setdefault('loss', {}).setdefault('physics', {})['mass'] = _mass(cfg)
     sched = cfg.get('schedule', {})
     log_every = max(1, int(cfg.get('log_every', 10)))
     t_start = time.perf_counter()

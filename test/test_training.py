@@ -97,7 +97,8 @@ def test_bag_train_save_load_identical_and_cli(small, tmp_path):
     model = train_model(ds, 'pinn_penalty', cfg, seed=3, progress=False)
     assert 'penalty' in model.history['stage2']['components']
     path = model.save(tmp_path / 'model.pt', provenance={'bag': str(bag)})
-    loaded = ContactModel.load(path, expected_config=model.config)
+    loaded = ContactModel.load(path, expected_config=training_config('quick', overrides=overrides))
+    assert loaded.extra['scalers']['mass'] == 1.0
     t = np.linspace(0.0, 2.0, 77)
     for mat in read.materials:
         a, b = model.predict(mat, t), loaded.predict(mat, t)
@@ -119,7 +120,8 @@ def test_bag_train_save_load_identical_and_cli(small, tmp_path):
         argv += ['--dataset-config', str(cfg_path)]
     assert trainer_main(argv) == 0
     cli = ContactModel.load(out)
-    assert cli.method == 'pinn_penalty' and cli.config == model.config
+    assert cli.method == 'pinn_penalty'
+    assert cli.config == deep_update(model.config, {'loss': {'physics': {'mass': 1.0}}})
     np.testing.assert_array_equal(cli.predict('material_4', t).state(),
                                   model.predict('material_4', t).state())
     prov = cli.provenance
