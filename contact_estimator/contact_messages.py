@@ -17,7 +17,6 @@ import importlib
 import math
 from typing import Dict, Optional, Sequence, Tuple
 
-import numpy as np
 
 from .contact_topics import DEFAULT_ONSET_NS, FRAME_ID, KINDS, STATE_NAMES, descriptor_msg  # noqa: F401
 
@@ -110,19 +109,21 @@ def descriptor_status(material):
 
 
 # ---------------------------------------------------------------- parsers
-def parse_joint_state(msg, names: Sequence[str] = STATE_NAMES) -> Tuple[Optional[np.ndarray], str]:
-    """(values (3,), '') or (None, reason) where reason is 'malformed' or 'non_finite'."""
-    position = list(msg.position)
+def parse_joint_state(msg, names: Sequence[str] = STATE_NAMES) -> Tuple[Optional[tuple], str]:
+    """(values (3 floats), '') or (None, reason) where reason is 'malformed' or 'non_finite'."""
+    position = msg.position
     if len(position) != len(names):
         return None, 'malformed'
-    if msg.name and list(msg.name) != list(names):
+    msg_names = msg.name
+    if msg_names and list(msg_names) != list(names):
         # Re-order by name when they are a permutation of the expected names.
-        if sorted(msg.name) != sorted(names):
+        if sorted(msg_names) != sorted(names):
             return None, 'malformed'
-        position = [position[list(msg.name).index(n)] for n in names]
-    values = np.asarray(position, dtype=np.float64)
-    if not np.all(np.isfinite(values)):
-        return None, 'non_finite'
+        position = [position[list(msg_names).index(n)] for n in names]
+    values = tuple(float(v) for v in position)
+    for v in values:
+        if not math.isfinite(v):
+            return None, 'non_finite'
     return values, ''
 
 

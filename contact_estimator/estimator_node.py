@@ -51,6 +51,8 @@ PARAMS = [
     Param('diagnostics_period', 1.0, 'float', 'diagnostics period [s]'),
     Param('latency_window', 10000, 'int', 'samples kept for the latency percentiles'),
     Param('backend', 'numpy', 'str', "ContactModel.predict backend: 'numpy' | 'torch'"),
+    Param('executor', 'events', 'str',
+          "'single_threaded' (rclpy SingleThreadedExecutor) | 'events' (rclpy.experimental EventsExecutor)"),
 ]
 DYNAMIC = {p.name for p in PARAMS if p.dynamic}
 PARAM_BY_NAME = {p.name: p for p in PARAMS}
@@ -122,6 +124,9 @@ def _build_node_class():
                 raise ValueError(f'parameter qos_depth must be >= 1, got {p["qos_depth"]}')
             if p['backend'] not in ('numpy', 'torch'):
                 raise ValueError(f"parameter backend must be 'numpy' or 'torch', got {p['backend']!r}")
+            if p['executor'] not in ('single_threaded', 'events'):
+                raise ValueError(f"parameter executor must be 'single_threaded' or 'events', got {p['executor']!r}")
+            self.executor_kind = p['executor']
             if p['diagnostics_period'] <= 0:
                 raise ValueError('parameter diagnostics_period must be > 0')
             self.counts = {r: 0 for r in REASONS}
@@ -158,6 +163,8 @@ def _build_node_class():
             self.add_on_set_parameters_callback(self.on_set_parameters)
             self.timer = self.create_timer(p['diagnostics_period'], self.publish_diagnostics)
             self._names = list(STATE_NAMES)
+            self._out_wrench, self._out_adm = WrenchStamped(), Vector3Stamped()
+            self._out_state = JointState(name=list(STATE_NAMES))
             self._diag_cls = (DiagnosticArray, DiagnosticStatus, KeyValue)
             self.get_logger().info(
                 f'estimating {p["input_topic"]} -> {self.pub_wrench.topic_name}, '
@@ -276,30 +283,34 @@ def _build_node_class():
             except Exception as exc:  # noqa: BLE001
                 return self._drop('inference_error', str(exc))
             self.last_stamp = stamp
-            header = msg.header
-            out = WrenchStamped()
-            out.header = header
-            out.wrench.force.z = float(pred.f_n)
-            out.wrench.force.x = float(pred.f_t)
-            adm = Vector3Stamped()
-            adm.header = header
+            # Output messages are reused (publish serialises them at once): no per-sample allocation.
+            stamp_msg, frame_id = msg.header.stamp, msg.header.frame_id
+            f_n, f_t, margin = float(pred.f_n), float(pred.f_t), float(pred.margin)
             admissible = bool(pred.admissible)
-            adm.vector.x = float(pred.margin)
+            out, adm = self._out_wrench, self._out_adm
+            out.header.stamp = stamp_msg
+            out.header.frame_id = frame_id
+            out.wrench.force.z = f_n
+            out.wrench.force.x = f_t
+            adm.header.stamp = stamp_msg
+            adm.header.frame_id = frame_id
+            adm.vector.x = margin
             adm.vector.y = 1.0 if admissible else 0.0
-            adm.vector.z = float(pred.margin + abs(pred.f_t))
+            adm.vector.z = margin + abs(f_t)
             self.pub_wrench.publish(out)
             self.pub_adm.publish(adm)
+            predicted = (float(pred.delta), float(pred.v), float(pred.z))
             if self.pub_state is not None:
-                st = JointState()
-                st.header = header
-                st.name = self._names
-                st.position = [float(pred.delta), float(pred.v), float(pred.z)]
+                st = self._out_state
+                st.header.stamp = stamp_msg
+                st.header.frame_id = frame_id
+                st.position = predicted
                 self.pub_state.publish(st)
             self.estimated += 1
-            self.inadmissible += 0 if admissible else 1
-            self.error.add(values, (pred.delta, pred.v, pred.z))
-            t_out = time.perf_counter_ns()
-            self.proc_latency.add((t_out - t_in) * 1e-3)
+            if not admissible:
+                self.inadmissible += 1
+            self.error.add(values, predicted)
+            self.proc_latency.add((time.perf_counter_ns() - t_in) * 1e-3)
             self.stamp_latency.add((time.time_ns() - stamp) * 1e-3)
 
         def on_descriptor(self, msg):

@@ -53,29 +53,37 @@ class RateMeter:
 
 
 class RunningError:
-    """Running RMS of (measured - predicted), per channel: cumulative and over the last `window` samples."""
+    """Running RMS of (measured - predicted), per channel: cumulative and over the last `window` samples.
+
+    Pure Python on purpose: it runs once per estimated sample (numpy's per-call overhead is larger
+    than the arithmetic for 3 channels)."""
 
     def __init__(self, channels: int = 3, window: int = 100):
-        self._sq_sum = np.zeros(channels)
+        self.channels = channels
+        self._sq_sum = [0.0] * channels
         self.count = 0
         self._recent = collections.deque(maxlen=int(window))
 
     def add(self, measured, predicted) -> None:
-        err = np.asarray(measured, float) - np.asarray(predicted, float)
-        self._sq_sum += err * err
+        sq = tuple((float(m) - float(p)) ** 2 for m, p in zip(measured, predicted))
+        acc = self._sq_sum
+        for i, v in enumerate(sq):
+            acc[i] += v
         self.count += 1
-        self._recent.append(err * err)
+        self._recent.append(sq)
 
     def rms(self) -> np.ndarray:
-        return np.sqrt(self._sq_sum / self.count) if self.count else np.full(len(self._sq_sum), np.nan)
+        if not self.count:
+            return np.full(self.channels, np.nan)
+        return np.sqrt(np.asarray(self._sq_sum) / self.count)
 
     def recent_rms(self) -> np.ndarray:
         if not self._recent:
-            return np.full(len(self._sq_sum), np.nan)
+            return np.full(self.channels, np.nan)
         return np.sqrt(np.mean(np.asarray(self._recent), axis=0))
 
     def reset(self) -> None:
-        self._sq_sum[:] = 0
+        self._sq_sum = [0.0] * self.channels
         self.count = 0
         self._recent.clear()
 

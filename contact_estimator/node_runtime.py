@@ -171,7 +171,13 @@ def run_node(make_node: Callable, argv: Optional[Sequence[str]], *, prog: str, n
         except Exception as exc:  # noqa: BLE001 - report a clear reason, no traceback wall
             print(f'{prog}: cannot start node {node_name}: {exc}', file=sys.stderr)
             return 1
-        executor = SingleThreadedExecutor(context=context)
+        kind = getattr(node, 'executor_kind', 'single_threaded')
+        if kind == 'events':
+            # rclpy's C++ events executor (rclpy.experimental): no per-callback wait-set rebuild.
+            from rclpy.experimental import EventsExecutor
+            executor = EventsExecutor(context=context)
+        else:
+            executor = SingleThreadedExecutor(context=context)
         executor.add_node(node)
         while not stop.is_set() and context.ok() and not getattr(node, 'done', False):
             executor.spin_once(timeout_sec=0.05)
