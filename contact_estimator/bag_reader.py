@@ -257,7 +257,13 @@ class _McapFile:
         n_chunks = 0
         for kind, payload in self.iter_data(f, scanning=True):
             if kind == 'chunk':
+                try:
+                    payload = self.chunk_records(payload)
+                except BagFormatError as exc:
+                    self.notes.append(str(exc) + ': dropped from there on')
+                    break
                 n_chunks += 1
+            if payload:
                 chunk_min = chunk_max = None
                 for cid, _seq, lt, _pt, _data in payload:
                     counts[cid] = counts.get(cid, 0) + 1
@@ -274,8 +280,9 @@ class _McapFile:
 
     # data section ---------------------------------------------------------------------------
     def iter_data(self, f, scanning: bool = False):
-        """Yield ('chunk', [(cid, seq, log, pub, data), ...]) for each complete chunk (and
-        un-chunked message runs), registering schemas/channels/metadata found on the way."""
+        """Yield ('chunk', decompressed records bytes) for each complete chunk and
+        ('loose', [(cid, seq, log, pub, data), ...]) for runs of un-chunked messages;
+        when `scanning`, register top-level schemas/channels/metadata found on the way."""
         f.seek(self.data_start)
         pos = self.data_start
         end = self.data_end
@@ -290,20 +297,18 @@ class _McapFile:
                     self.notes.append(f'{self.path.name}: record (opcode 0x{op:02x}) at byte '
                                       f'{pos} is cut off: dropped')
                 break
-            if op in (OP_FOOTER, OP_DATA_END) and not scanning:
-                break
             if op == OP_CHUNK:
                 body = f.read(length)
                 try:
-                    records = self._chunk_records(body, pos)
+                    data = self._chunk_data(body, pos)
                 except BagFormatError as exc:
                     if scanning:
                         self.notes.append(str(exc) + ': dropped from there on')
                     break
                 if loose:
-                    yield 'chunk', loose
+                    yield 'loose', loose
                     loose = []
-                yield 'chunk', records
+                yield 'chunk', data
             elif op == OP_MESSAGE:
                 body = f.read(length)
                 cid, seq, lt, pt = _MSG.unpack_from(body, 0)
@@ -325,9 +330,10 @@ class _McapFile:
                 f.seek(length, 1)
             pos += 9 + length
         if loose:
-            yield 'chunk', loose
+            yield 'loose', loose
 
-    def _chunk_records(self, body: bytes, pos: int) -> list:
+    def _chunk_data(self, body: bytes, pos: int) -> bytes:
+        """The decompressed, CRC-checked records of the chunk record `body` at byte `pos`."""
         try:
             _t0, _t1, usize, crc = struct.unpack_from('<QQQI', body, 0)
             compression, off = _str(body, 28)
@@ -346,27 +352,62 @@ class _McapFile:
                                  f'{len(data)} bytes, expected {usize}')
         if crc and zlib.crc32(data) != crc:
             raise BagFormatError(f'{self.path.name}: chunk at byte {pos} fails its CRC check')
+        return data
+
+    def _register(self, op: int, record) -> None:
+        if op == OP_SCHEMA:
+            s = _parse_schema(record)
+            self.schemas.setdefault(s.id, s)
+        elif op == OP_CHANNEL:
+            c = _parse_channel(record)
+            self.channels.setdefault(c.id, c)
+
+    def chunk_records(self, data: bytes) -> list:
+        """[(cid, seq, log, pub, data)] of the messages in decompressed chunk records."""
         out = []
         off, n = 0, len(data)
         unpack_rec, unpack_msg = _REC.unpack_from, _MSG.unpack_from
-        append = out.append
         while off + 9 <= n:
             op, length = unpack_rec(data, off)
             start = off + 9
             off = start + length
             if off > n:
-                raise BagFormatError(f'{self.path.name}: chunk at byte {pos} holds a cut-off '
-                                     'record')
+                raise BagFormatError(f'{self.path.name}: chunk holds a cut-off record')
             if op == OP_MESSAGE:
                 cid, seq, lt, pt = unpack_msg(data, start)
-                append((cid, seq, lt, pt, data[start + 22:off]))
-            elif op == OP_SCHEMA:
-                s = _parse_schema(data[start:off])
-                self.schemas.setdefault(s.id, s)
-            elif op == OP_CHANNEL:
-                c = _parse_channel(data[start:off])
-                self.channels.setdefault(c.id, c)
+                out.append((cid, seq, lt, pt, data[start + 22:off]))
+            elif op in (OP_SCHEMA, OP_CHANNEL):
+                self._register(op, data[start:off])
         return out
+
+    def chunk_messages(self, data: bytes, accept: dict, out: list) -> bool:
+        """Append RawMessage of the accepted channels ({cid: (topic, type) or None}) found in
+        decompressed chunk records to `out`; True if they came in log-time order."""
+        off, n = 0, len(data)
+        unpack_rec, unpack_msg = _REC.unpack_from, _MSG.unpack_from
+        append, get = out.append, accept.get
+        prev, ordered = -1, True
+        missing = object()
+        while off + 9 <= n:
+            op, length = unpack_rec(data, off)
+            start = off + 9
+            off = start + length
+            if op == OP_MESSAGE:
+                cid, _seq, lt, pt = unpack_msg(data, start)
+                info = get(cid, missing)
+                if info is None:
+                    continue
+                if info is missing:
+                    raise KeyError(cid)      # the caller resolves the channel and retries
+                append(RawMessage(info[0], info[1], data[start + 22:off], lt, pt))
+                if lt < prev:
+                    ordered = False
+                prev = lt
+            elif op in (OP_SCHEMA, OP_CHANNEL):
+                self._register(op, data[start:off])
+        if off > n:
+            raise BagFormatError(f'{self.path.name}: chunk holds a cut-off record')
+        return ordered
 
     def time_sorted_chunks(self) -> bool:
         """True when chunks do not overlap in log time and come in time order."""
@@ -527,29 +568,43 @@ class BagReader:
 
     # --- messages ------------------------------------------------------------------------------
     def _file_messages(self, f: _McapFile, wanted: Optional[set]) -> Iterator[RawMessage]:
-        chan = {}
-        for cid, ch in f.channels.items():
+        accept: Dict[int, Optional[Tuple[str, str]]] = {}
+
+        def resolve(cid):
+            ch = f.channels.get(cid)
+            if ch is None:
+                raise BagFormatError(f'{f.path.name}: message on unknown channel {cid}')
             schema = f.schemas.get(ch.schema_id)
-            chan[cid] = (ch.topic, schema.name if schema else self._topics[ch.topic].type)
+            type_name = schema.name if schema else self._topics[ch.topic].type
+            accept[cid] = (ch.topic, type_name) if wanted is None or ch.topic in wanted else None
+
+        for cid in f.channels:
+            resolve(cid)
         streaming = f.has_summary and f.time_sorted_chunks()
-        pending = []
+        pending: List[RawMessage] = []
         with open(f.path, 'rb') as fh:
-            for _kind, records in f.iter_data(fh):
-                batch = []
-                for cid, _seq, lt, pt, data in records:
-                    info = chan.get(cid)
-                    if info is None:   # channel declared inside a chunk of a scanned file
-                        ch = f.channels.get(cid)
-                        if ch is None:
-                            raise BagFormatError(f'{f.path.name}: message on unknown channel '
-                                                 f'{cid}')
-                        schema = f.schemas.get(ch.schema_id)
-                        info = chan[cid] = (ch.topic, schema.name if schema else '')
-                    if wanted is None or info[0] in wanted:
-                        batch.append(RawMessage(info[0], info[1], data, lt, pt))
+            for kind, payload in f.iter_data(fh):
+                batch: List[RawMessage] = []
+                if kind == 'chunk':
+                    while True:
+                        try:
+                            ordered = f.chunk_messages(payload, accept, batch)
+                            break
+                        except KeyError as exc:   # channel declared inside this chunk
+                            batch.clear()
+                            resolve(exc.args[0])
+                        except BagFormatError:
+                            return
+                else:
+                    for cid, _seq, lt, pt, data in payload:
+                        if cid not in accept:
+                            resolve(cid)
+                        info = accept[cid]
+                        if info is not None:
+                            batch.append(RawMessage(info[0], info[1], data, lt, pt))
+                    ordered = False
                 if streaming:
-                    if any(batch[i].log_time_ns > batch[i + 1].log_time_ns
-                           for i in range(len(batch) - 1)):
+                    if not ordered:
                         batch.sort(key=_log_time)
                     yield from batch
                 else:

@@ -26,7 +26,9 @@ In version 9 ``offered_qos_profiles`` is a YAML sequence with policy names (``ke
 lists of dicts with policy names. The MCAP channel metadata ``offered_qos_profiles`` is always a
 string (`dump_qos_profiles`), as rosbag2's ``serialize_rclcpp_qos_vector`` writes it.
 """
+import copy
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Dict, List, Optional, Sequence, Union
 
@@ -51,6 +53,14 @@ QOS_KEYS = ('history', 'depth', 'reliability', 'durability', 'deadline', 'lifesp
             'liveliness_lease_duration', 'avoid_ros_namespace_conventions')
 # RMW_DURATION_INFINITE as rosbag2 Jazzy records an endpoint's "no deadline/lifespan" offer
 INFINITE = {'sec': 9223372036, 'nsec': 854775807}
+
+
+_Loader = getattr(yaml, 'CSafeLoader', yaml.SafeLoader)     # libyaml when available
+_Dumper = getattr(yaml, 'CSafeDumper', yaml.SafeDumper)
+
+
+def _load(text: str):
+    return yaml.load(text, Loader=_Loader)  # noqa: S506 - a safe loader
 
 
 class MetadataError(ValueError):
@@ -117,12 +127,20 @@ def parse_qos_profiles(value: Union[str, Sequence[dict], None]) -> List[dict]:
     if value is None or value == '':
         return []
     if isinstance(value, str):
-        try:
-            value = yaml.safe_load(value)
-        except yaml.YAMLError as exc:
-            raise MetadataError(f'offered_qos_profiles is not valid YAML: {exc}') from None
-        if value is None:
-            return []
+        return copy.deepcopy(_parse_qos_text(value))
+    if not isinstance(value, list):
+        raise MetadataError(f'offered_qos_profiles must be a list, got {type(value).__name__}')
+    return [normalize_qos(p) for p in value]
+
+
+@lru_cache(maxsize=256)
+def _parse_qos_text(text: str) -> List[dict]:
+    try:
+        value = _load(text)
+    except yaml.YAMLError as exc:
+        raise MetadataError(f'offered_qos_profiles is not valid YAML: {exc}') from None
+    if value is None:
+        return []
     if not isinstance(value, list):
         raise MetadataError(f'offered_qos_profiles must be a list, got {type(value).__name__}')
     return [normalize_qos(p) for p in value]
@@ -233,13 +251,14 @@ class BagMetadata:
         return {'rosbag2_bagfile_information': info}
 
     def to_yaml(self) -> str:
-        return yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=False,
-                              allow_unicode=True, width=100)
+        return yaml.dump(self.to_dict(), Dumper=_Dumper, sort_keys=False,
+                         default_flow_style=False, allow_unicode=True, width=100)
 
     def info_yaml(self) -> str:
         """The inner record alone (what rosbag2 stores in the MCAP 'rosbag2' metadata record)."""
-        return yaml.safe_dump(self.to_dict()['rosbag2_bagfile_information'], sort_keys=False,
-                              default_flow_style=False, allow_unicode=True, width=100).strip()
+        return yaml.dump(self.to_dict()['rosbag2_bagfile_information'], Dumper=_Dumper,
+                         sort_keys=False, default_flow_style=False, allow_unicode=True,
+                         width=100).strip()
 
     def write(self, bag_dir) -> Path:
         path = Path(bag_dir) / METADATA_FILE
@@ -307,7 +326,7 @@ class BagMetadata:
     @classmethod
     def from_yaml(cls, text: str, origin: str = 'metadata.yaml') -> 'BagMetadata':
         try:
-            doc = yaml.safe_load(text)
+            doc = _load(text)
         except yaml.YAMLError as exc:
             raise MetadataError(f'{origin}: not valid YAML: {exc}') from None
         return cls.from_dict(doc, origin)

@@ -272,17 +272,54 @@ def decode_joint_states(datas: List[bytes], topic: str = 'JointState',
     except (ValueError, struct.error) as exc:
         raise ValueError(f'{topic}: undecodable JointState message: {exc}') from None
     out = np.empty((len(datas), len(names)))
-    cache = {}
+    groups: Dict[tuple, List[int]] = {}
     for i, key in enumerate(msg_names):
-        cols = cache.get(key)
-        if cols is None:
-            missing = [n for n in names if n not in key]
-            if missing:
-                raise ValueError(f'{topic}: JointState names {list(key)} lack {missing} '
-                                 f'(expected name={list(names)})')
-            cols = cache[key] = [key.index(n) for n in names]
-        out[i] = pos[i, cols]
+        groups.setdefault(key, []).append(i)
+    for key, rows in groups.items():
+        missing = [n for n in names if n not in key]
+        if missing:
+            raise ValueError(f'{topic}: JointState names {list(key)} lack {missing} '
+                             f'(expected name={list(names)})')
+        rows = np.asarray(rows)
+        out[rows] = pos[rows][:, [key.index(n) for n in names]]
     return stamps, out
+
+
+class FixedLayoutEncoder:
+    """Fast CDR encoding of a stamped fixed-shape message (JointState with fixed names,
+    WrenchStamped): mcap_ros2's encoder serializes a template once, each message then patches
+    the stamp and the float64 payload into a copy. Byte-identical to encoding every message with
+    mcap_ros2 (test_bags checks it)."""
+
+    _STAMP = struct.Struct('<iI')
+
+    def __init__(self, encode, template_msg: dict, parse, field: str):
+        self.template = bytes(encode(template_msg))
+        layout = parse(self.template)
+        self.offset, width = layout['fields'][field]
+        self.width = width
+        self._values = struct.Struct(f'<{width}d')
+
+    def __call__(self, stamp_ns: int, values) -> bytes:
+        sec, nsec = divmod(int(stamp_ns), 10**9)
+        if not -2**31 <= sec < 2**31:
+            raise ValueError(f'stamp {stamp_ns} ns does not fit a builtin_interfaces/Time')
+        buf = bytearray(self.template)
+        self._STAMP.pack_into(buf, 4, sec, nsec)
+        self._values.pack_into(buf, self.offset, *values)
+        return bytes(buf)
+
+
+def joint_state_encoder(encode, names=STATE_NAMES) -> FixedLayoutEncoder:
+    """FixedLayoutEncoder (stamp_ns, values) for JointState name=`names` from an mcap_ros2
+    encoder (e.g. BagWriter.encoder(topic))."""
+    return FixedLayoutEncoder(encode, joint_state_msg(0, [1.0] * len(names), names),
+                              parse_joint_state, 'position')
+
+
+def wrench_encoder(encode) -> FixedLayoutEncoder:
+    """FixedLayoutEncoder (stamp_ns, (fx, fy, fz, tx, ty, tz)) for WrenchStamped."""
+    return FixedLayoutEncoder(encode, wrench_msg(0, 1.0, 1.0), parse_wrench_stamped, 'wrench')
 
 
 def decode_wrenches(datas: List[bytes], topic: str = 'WrenchStamped'):
@@ -350,14 +387,28 @@ def write_contact_bag(path, data: ContactData, qos: Optional[Dict[str, List[dict
                                s.material.sigma0 * s.true_state[:, 2]))
             else:
                 forces.append(None)
-        for stamp, mi, i in order.tolist():
-            s, tp = data.series[mi], topics[mi]
-            bag.write(tp['measured_state'], joint_state_msg(stamp, s.measured[i]), stamp)
-            bag.write(tp['applied_force'], wrench_msg(stamp, s.f_ext[i]), stamp)
+        first = topics[0]
+        enc_js = joint_state_encoder(bag.encoder(first['measured_state']))
+        enc_w = wrench_encoder(bag.encoder(first['applied_force']))
+        rows = []
+        for mi, s in enumerate(data.series):
+            zeros = np.zeros(len(s.t))
+            applied = np.stack([zeros, zeros, s.f_ext, zeros, zeros, zeros], axis=1)
+            truth = None
             if forces[mi] is not None:
-                bag.write(tp['true_state'], joint_state_msg(stamp, s.true_state[i]), stamp)
-                bag.write(tp['true_wrench'], wrench_msg(stamp, forces[mi][0][i], forces[mi][1][i]),
-                          stamp)
+                truth = (s.true_state.tolist(),
+                         np.stack([forces[mi][1], zeros, forces[mi][0], zeros, zeros, zeros],
+                                  axis=1).tolist())
+            rows.append((s.measured.tolist(), applied.tolist(), truth))
+        write = bag.write_raw
+        for stamp, mi, i in order.tolist():
+            tp = topics[mi]
+            measured, applied, truth = rows[mi]
+            write(tp['measured_state'], enc_js(stamp, measured[i]), stamp)
+            write(tp['applied_force'], enc_w(stamp, applied[i]), stamp)
+            if truth is not None:
+                write(tp['true_state'], enc_js(stamp, truth[0][i]), stamp)
+                write(tp['true_wrench'], enc_w(stamp, truth[1][i]), stamp)
     return Path(path)
 
 

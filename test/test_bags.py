@@ -697,6 +697,21 @@ def test_committed_sample_bag(data):
         np.testing.assert_allclose(b.true_state, a.true_state, rtol=1e-9, atol=1e-15)
 
 
+def test_fixed_layout_encoders_are_byte_identical_to_mcap_ros2():
+    rng = np.random.default_rng(4)
+    enc_j, enc_w = BagWriterEncoders.get(ct.JOINT_STATE), BagWriterEncoders.get(ct.WRENCH_STAMPED)
+    fast_j, fast_w = ct.joint_state_encoder(enc_j), ct.wrench_encoder(enc_w)
+    for stamp in [0, 1, 10**9 - 1, 1_700_000_000_123_456_789, (2**31 - 1) * 10**9 + 999_999_999]:
+        v = rng.standard_normal(3).tolist()
+        assert fast_j(stamp, v) == enc_j(ct.joint_state_msg(stamp, v))
+        w = rng.standard_normal(6).tolist()
+        msg = ct.wrench_msg(stamp, w[2], w[0])
+        msg['wrench'] = {'force': dict(zip('xyz', w[:3])), 'torque': dict(zip('xyz', w[3:]))}
+        assert fast_w(stamp, w) == enc_w(msg)
+    with pytest.raises(ValueError, match='builtin_interfaces/Time'):
+        fast_j(2**31 * 10**9, [0.0, 0.0, 0.0])
+
+
 def test_struct_layout_of_a_joint_state_message():
     """The CDR bytes mcap_ros2 writes for our JointState, field by field (little endian)."""
     b = BagWriterEncoders.get(ct.JOINT_STATE)(ct.joint_state_msg(3 * 10**9 + 7, [1.0, 2.0, 3.0]))
