@@ -92,12 +92,14 @@ recovery:                  # UDE c_n recovery: fit of g(v) over this velocity ra
 log_every: 10              # progress-bar refresh / history of residual weights (epochs)
 presets:
   paper: {}
-  demo:                    # ~1-2 minutes on 2 cores
+  demo:                    # ~1 minute on 2 cores (full 10-material dense data, PINN)
+    architecture:
+      state: {hidden: [128, 128, 64, 32]}
     schedule:
-      stage1: {epochs: 300, lr: 1.0e-3, patience: 100}
+      stage1: {epochs: 300, lr: 2.0e-3, patience: 100}
       stage2: {epochs: 300, lr: 5.0e-4}
-      stage3: {max_iter: 100}
-      ude_g: {epochs: 300, lr: 1.0e-2}
+      stage3: {max_iter: 150}
+      ude_g: {epochs: 300, lr: 2.0e-2}
   quick:                   # tests / CI: seconds
     architecture:
       state: {hidden: [64, 64, 32]}

@@ -492,9 +492,10 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
     model.provenance = dict(dataset.source)
     summary = _summary(model)
     history['summary'] = summary
-    log.info(summary)
     if progress:
         print(summary, flush=True)
+    else:
+        log.info(summary)
     return model
 
 

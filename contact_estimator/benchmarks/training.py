@@ -6,7 +6,9 @@ quick=False: every method ('data', 'pinn', 'pinn_penalty', 'ude') trained with t
 quick=True : the `quick` preset on a 4-material, 2-second data set (a smoke run, not for reporting).
 Reported per model: wall time of the whole schedule and of each stage, epochs / L-BFGS iterations
 run and why L-BFGS stopped, converged residual weights, UDE c_n recovery; the baseline in the same
-run is the data-only model (ratio = model time / data-only time). Goal (issue 4): <= 30 s per model.
+run is the data-only model (ratio = model time / data-only time). Goal (issue 4): <= 30 s per model
+(wall). cpu_s (process CPU time) is reported next to wall_s: on a shared machine wall >> cpu
+shows the process was starved of cores, not slow.
 Inference: single-sample ContactModel.predict latency (numpy and torch backends; goal <= 50 us)
 and a 501-sample batch, against a bare torch forward of the same net in the same run.
 """
@@ -64,11 +66,11 @@ def run(quick: bool = False) -> dict:
            'models': {}}
     models = {}
     for method in METHODS:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         model = train_model(ds, method, cfg, seed=0, collocation='paper', progress=False)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         h = model.history
-        rec = {'wall_s': round(wall, 3),
+        rec = {'wall_s': round(wall, 3), 'cpu_s': round(cpu, 3),
                'stage_s': {k: round(h[k].get('seconds', 0.0), 3)
                            for k in ('stage1', 'stage2', 'stage3', 'ude_g') if k in h},
                'stage1_epochs': h['stage1'].get('epochs_run'),
