@@ -21,3 +21,4 @@ contact_estimator:
     diagnostics_period: 1.0
     latency_window: 10000
     backend: numpy
+    executor: events

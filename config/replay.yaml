@@ -25,3 +25,4 @@ contact_replay:
     exit_when_done: true
     linger: 1.0
     progress_period: 2.0
+    executor: events

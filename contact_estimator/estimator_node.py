@@ -23,7 +23,7 @@ import sys
 import time
 from typing import Optional, Tuple
 
-from .node_runtime import Param, declare_params, run_node
+from .node_runtime import Param, check_executor, declare_params, executor_param, run_node
 
 NODE_NAME = 'contact_estimator'
 SAMPLE_DROP_REASONS = ('no_model', 'no_material', 'wrong_frame', 'malformed', 'non_finite',
@@ -51,8 +51,7 @@ PARAMS = [
     Param('diagnostics_period', 1.0, 'float', 'diagnostics period [s]'),
     Param('latency_window', 10000, 'int', 'samples kept for the latency percentiles'),
     Param('backend', 'numpy', 'str', "ContactModel.predict backend: 'numpy' | 'torch'"),
-    Param('executor', 'events', 'str',
-          "'single_threaded' (rclpy SingleThreadedExecutor) | 'events' (rclpy.experimental EventsExecutor)"),
+    executor_param(),
 ]
 DYNAMIC = {p.name for p in PARAMS if p.dynamic}
 PARAM_BY_NAME = {p.name: p for p in PARAMS}
@@ -124,9 +123,7 @@ def _build_node_class():
                 raise ValueError(f'parameter qos_depth must be >= 1, got {p["qos_depth"]}')
             if p['backend'] not in ('numpy', 'torch'):
                 raise ValueError(f"parameter backend must be 'numpy' or 'torch', got {p['backend']!r}")
-            if p['executor'] not in ('single_threaded', 'events'):
-                raise ValueError(f"parameter executor must be 'single_threaded' or 'events', got {p['executor']!r}")
-            self.executor_kind = p['executor']
+            self.executor_kind = check_executor(p['executor'])
             if p['diagnostics_period'] <= 0:
                 raise ValueError('parameter diagnostics_period must be > 0')
             self.counts = {r: 0 for r in REASONS}

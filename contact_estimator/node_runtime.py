@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, List, Optional, Sequence
 
 TYPES = ('bool', 'int', 'float', 'str', 'str[]', 'float[]')
+EXECUTORS = ('events', 'single_threaded')
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,17 @@ class Param:
             return _coerce(self.type, value)
         except (TypeError, ValueError) as exc:
             raise ValueError(f'parameter {self.name!r} must be {self.type}, got {value!r} ({exc})') from None
+
+
+def executor_param() -> 'Param':
+    return Param('executor', 'events', 'str',
+                 "'events' (rclpy.experimental EventsExecutor) | 'single_threaded' (SingleThreadedExecutor)")
+
+
+def check_executor(value: str) -> str:
+    if value not in EXECUTORS:
+        raise ValueError(f'parameter executor must be one of {EXECUTORS}, got {value!r}')
+    return value
 
 
 def _coerce(kind, value):

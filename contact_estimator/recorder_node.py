@@ -80,6 +80,9 @@ def _build_node_class():
         def __init__(self, context=None):
             super().__init__(NODE_NAME, context=context)
             self.p = p = declare_params(self, PARAMS)
+            # SingleThreadedExecutor: rclpy's EventsExecutor (Jazzy, experimental) fails on raw
+            # subscriptions with message info ("SystemError: null argument to internal routine").
+            self.executor_kind = 'single_threaded'
             self.done = False
             self.exit_code = 0
             for key in ('discovery_period',):

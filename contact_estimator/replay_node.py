@@ -23,7 +23,7 @@ import sys
 import time
 from typing import Dict, Iterator, List, Optional, Tuple
 
-from .node_runtime import Param, declare_params, run_node
+from .node_runtime import Param, check_executor, declare_params, executor_param, run_node
 
 NODE_NAME = 'contact_replay'
 STAMP_MODES = ('keep', 'shift', 'now')
@@ -51,6 +51,7 @@ PARAMS = [
     Param('exit_when_done', True, 'bool', 'exit (rc 0) when the stream ends (not with loop)'),
     Param('linger', 1.0, 'float', 's to keep publishers alive after the last message before exiting'),
     Param('progress_period', 2.0, 'float', 'log progress every this many s (0 = never)'),
+    executor_param(),
 ]
 HELP = __doc__.split('\n\n')[0]
 
@@ -259,6 +260,7 @@ def _build_node_class():
         def __init__(self, context=None):
             super().__init__(NODE_NAME, context=context)
             self.p = p = declare_params(self, PARAMS)
+            self.executor_kind = check_executor(p['executor'])
             self.done = False
             self.exit_code = 0
             if p['rate'] <= 0:
