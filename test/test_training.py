@@ -148,3 +148,45 @@ def test_cli_bad_input(tmp_path, real_bags_dir, capsys):
     with pytest.raises(SystemExit):
         trainer_main(['--synthetic', '--method', 'nope', '--out', 'x.pt'])
     assert not (tmp_path / 'x.pt').exists()
+
+
+def _bag_with_nan(path, data):
+    """A recorder-style bag (measured_state/applied_force/descriptor) with one NaN sample."""
+    from contact_estimator import contact_topics as ct
+    from contact_estimator.bag_writer import BagWriter
+    onset = 10**15
+    with BagWriter(path) as w:
+        for s in data.series:
+            names = {k: ct.topic_name(s.material.name, k)
+                     for k in ('descriptor', 'measured_state', 'applied_force')}
+            for kind, topic in names.items():
+                w.add_topic(topic, ct.KINDS[kind], ct.qos_for(kind))
+            w.write(names['descriptor'], ct.descriptor_msg(s.material), onset - 1000)
+            values = s.measured.copy()
+            if s.material.split == 'train':
+                values[7, 1] = np.nan
+            for t, v, f in zip(s.t, values, s.f_ext):
+                stamp = onset + int(round(t * 1e9))
+                w.write(names['measured_state'], ct.joint_state_msg(stamp, v), stamp + 5)
+                w.write(names['applied_force'], ct.wrench_msg(stamp, float(f)), stamp + 5)
+    return path
+
+
+def test_cli_nan_samples_fail_or_are_dropped_and_counted(small, tmp_path, capsys):
+    data, dcfg = small
+    from contact_estimator.dataset import ContactData as CD
+    two = CD([data.get('material_1'), data.get('material_3')], data.source)
+    bag = _bag_with_nan(tmp_path / 'nan_bag', two)
+    out = tmp_path / 'm.pt'
+    argv = ['--bag', str(bag), '--preset', 'quick', '--method', 'data', '--out', str(out),
+            '--no-progress', '--set', 'schedule.stage1.epochs=5', '--set', 'schedule.stage2.epochs=5',
+            '--set', 'schedule.stage3.max_iter=2']
+    assert trainer_main(argv) == 2
+    err = capsys.readouterr().err
+    assert 'NaN' in err and 'material_1' in err and not out.exists()
+    assert trainer_main(argv + ['--on-invalid', 'drop']) == 0
+    model = ContactModel.load(out)
+    dropped = model.provenance['reader_source']['dropped']
+    assert dropped['material_1']['NaN/Inf values'] == 1, dropped
+    assert model.provenance['condition']['n_train'] + model.provenance['condition']['n_val'] \
+        + model.provenance['condition']['n_test'] == len(data.get('material_1').t) - 1
