@@ -435,6 +435,12 @@ class BagReader:
                 if self.metadata.storage_identifier != 'mcap':
                     raise BagFormatError(f'{self.path}: storage {self.metadata.storage_identifier!r}'
                                          ' is not supported (only mcap)')
+                if self.metadata.compression_mode.lower() in ('file', 'message'):
+                    raise BagFormatError(
+                        f'{self.path}: rosbag2 compression_mode '
+                        f'{self.metadata.compression_mode!r} ({self.metadata.compression_format}) '
+                        'is not supported; MCAP chunk compression is (re-record with the mcap '
+                        "storage's own compression, or decompress the files first)")
                 names = self.metadata.relative_file_paths or [f.path for f in self.metadata.files]
                 paths = [self.path / Path(n).name for n in names]
                 missing = [str(p) for p in paths if not p.is_file()]

@@ -263,10 +263,9 @@ class BagWriter:
         """Encode `msg` (a dict or object with the type's fields) with mcap_ros2 and write it."""
         if log_time_ns is None:
             log_time_ns = time.time_ns()
+        encode = self.encoder(topic)            # KeyError for a topic that was not added
         try:
-            data = self.encoder(topic)(msg)
-        except KeyError:
-            raise
+            data = encode(msg)
         except Exception as exc:  # noqa: BLE001 - report which topic/type failed
             raise BagWriteError(f'{topic}: cannot encode message as {self._topic(topic).type}: '
                                 f'{exc}') from exc

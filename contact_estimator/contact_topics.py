@@ -25,7 +25,10 @@ Sample policy (documented choice):
   (a live recording can miss the first message of a topic);
 - NaN/Inf values, duplicate stamps and stamps going backwards (in bag order) are errors by
   default (``on_invalid='raise'``: ValueError naming topic, count and first stamp); with
-  ``on_invalid='drop'`` those samples are dropped, logged and counted instead.
+  ``on_invalid='drop'`` those samples are dropped, logged and counted instead;
+- JointState samples are matched by joint name (any order); a message without names is read in
+  the documented order (delta, v, z) when it holds exactly three positions;
+- true_state is used only when it covers every kept sample (else ignored, with a note).
 """
 import hashlib
 import json
@@ -276,6 +279,8 @@ def decode_joint_states(datas: List[bytes], topic: str = 'JointState',
     for i, key in enumerate(msg_names):
         groups.setdefault(key, []).append(i)
     for key, rows in groups.items():
+        if not key and pos.shape[1] == len(names):
+            key = tuple(names)      # unnamed joints: positions in the documented order
         missing = [n for n in names if n not in key]
         if missing:
             raise ValueError(f'{topic}: JointState names {list(key)} lack {missing} '
