@@ -16,6 +16,7 @@ package version, a config whose stored hash does not match, or (when `expected_c
 a config that differs, naming the differing fields.
 """
 import datetime
+import math
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -181,7 +182,25 @@ class ContactModel:
         self._np = None
 
     # ------------------------------------------------------------------ prediction
+    def _state_scalar(self, terms, t: float):
+        """Single-sample numpy path (no batching overhead)."""
+        if not math.isfinite(t):
+            raise ValueError('predict: t holds NaN/Inf')
+        npd = self._np
+        tt = np.float32(t)
+        wt = npd['omegas'] * tt
+        phi = np.concatenate(((tt / npd['t_scale'],), np.sin(wt), np.cos(wt)))
+        layers = npd['state']
+        h = layers[0][2](phi @ npd['w1_time'] + terms[3])
+        for w, b, act in layers[1:]:
+            h = h @ w + b
+            if act is not None:
+                h = act(h)
+        return (h * terms[2]).astype(np.float32, copy=False)
+
     def _state(self, terms, t, backend):
+        if backend == 'numpy' and isinstance(t, (float, int, np.floating)):
+            return self._state_scalar(terms, float(t))
         scalar = np.ndim(t) == 0
         t_arr = np.asarray(t, dtype=np.float32).reshape(-1)
         if not np.all(np.isfinite(t_arr)):

@@ -48,14 +48,19 @@ def _nmae(model, ds, samples):
 
 
 def _latency_us(fn, n):
+    """Wall-clock median / p90 per call, and the mean process CPU time per call (robust to a
+    machine shared with other processes)."""
     fn()
     times = np.empty(n)
+    c0 = time.process_time()
     for i in range(n):
         t0 = time.perf_counter()
         fn()
         times[i] = time.perf_counter() - t0
+    cpu = (time.process_time() - c0) / n
     return {'median_us': round(float(np.median(times)) * 1e6, 2),
-            'p90_us': round(float(np.percentile(times, 90)) * 1e6, 2)}
+            'p90_us': round(float(np.percentile(times, 90)) * 1e6, 2),
+            'cpu_mean_us': round(cpu * 1e6, 2)}
 
 
 def run(quick: bool = False) -> dict:
