@@ -41,7 +41,7 @@ help:
 	@echo 'make bench      run all benchmarks (BENCH_ARGS=--quick for a smoke run)'
 	@echo 'make study      run the comparison study (STUDY_ARGS=... passed through)'
 	@echo 'make clean      remove build/install/log folders and caches (keeps .venv and reports/)'
-	@echo 'make distclean  clean, and remove .venv and reports/ too'
+	@echo 'make distclean  clean, and remove .venv, reports/ and out/ too'
 
 venv: $(STAMP_PKG)
 
@@ -78,4 +78,4 @@ clean:
 	find . -path ./$(VENV) -prune -o -type d -name __pycache__ -prune -exec rm -rf {} +
 
 distclean: clean
-	rm -rf $(VENV) reports
+	rm -rf $(VENV) reports out
