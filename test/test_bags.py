@@ -305,6 +305,59 @@ def test_contact_data_from_talker_bag_names_missing_topics(real_bags_dir, tmp_pa
         assert '/topic [std_msgs/msg/String]' in text and '/rosout' in text
 
 
+def test_reader_reads_a_bag_written_by_rosbags(tmp_path):
+    """A second, independent writer (rosbags, metadata v9, its own MCAP storage and schemas):
+    our reader lists it, decodes it and builds contact data from it."""
+    from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, \
+        QosReliability, QosTime
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    store = jazzy_store()
+    mat = lookup(MATERIALS, 'material_9')
+    path = tmp_path / 'by_rosbags'
+    qos = Qos(QosHistory.KEEP_LAST, 10, QosReliability.RELIABLE, QosDurability.TRANSIENT_LOCAL,
+              QosTime(0, 0), QosTime(0, 0), QosLiveliness.AUTOMATIC, QosTime(0, 0), False)
+    Time, Header = store.types['builtin_interfaces/msg/Time'], store.types['std_msgs/msg/Header']
+    JointState = store.types[ct.JOINT_STATE]
+    Wrench, WrenchStamped = store.types['geometry_msgs/msg/Wrench'], store.types[ct.WRENCH_STAMPED]
+    Vector3 = store.types['geometry_msgs/msg/Vector3']
+    Status, KeyValue = store.types[ct.DIAGNOSTIC_STATUS], store.types['diagnostic_msgs/msg/KeyValue']
+    rng = np.random.default_rng(5)
+    values, forces = rng.standard_normal((20, 3)), rng.standard_normal(20)
+    stamps = 2 * 10**18 + 10_000_000 * np.arange(20)
+    with Writer(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        cd = w.add_connection(ct.topic_name(mat.name, 'descriptor'), ct.DIAGNOSTIC_STATUS,
+                              typestore=store, offered_qos_profiles=[qos])
+        cm = w.add_connection(ct.topic_name(mat.name, 'measured_state'), ct.JOINT_STATE,
+                              typestore=store)
+        cf = w.add_connection(ct.topic_name(mat.name, 'applied_force'), ct.WRENCH_STAMPED,
+                              typestore=store)
+        kv = [KeyValue(key=d['key'], value=d['value']) for d in ct.descriptor_msg(mat)['values']]
+        w.write(cd, int(stamps[0]), store.serialize_cdr(
+            Status(level=0, name=mat.name, message='', hardware_id='', values=kv),
+            ct.DIAGNOSTIC_STATUS))
+        for st, v, f in zip(stamps.tolist(), values, forces):
+            header = Header(stamp=Time(sec=st // 10**9, nanosec=st % 10**9), frame_id='contact')
+            w.write(cm, st, store.serialize_cdr(JointState(
+                header=header, name=['delta', 'v', 'z'], position=np.array(v),
+                velocity=np.zeros(0), effort=np.zeros(0)), ct.JOINT_STATE))
+            w.write(cf, st, store.serialize_cdr(WrenchStamped(
+                header=header, wrench=Wrench(force=Vector3(x=0.0, y=0.0, z=float(f)),
+                                             torque=Vector3(x=0.0, y=0.0, z=0.0))),
+                ct.WRENCH_STAMPED))
+    reader = BagReader(path)
+    assert reader.metadata.version == 9 and reader.metadata.ros_distro == 'rosbags'
+    assert {t: i.count for t, i in reader.topics.items()} == {
+        cd.topic: 1, cm.topic: 20, cf.topic: 20}
+    assert reader.topics[cd.topic].offered_qos_profiles[0]['durability'] == 'transient_local'
+    assert reader.topics[cm.topic].type_hash == store.hash_rihs01(ct.JOINT_STATE)
+    data = ct.read_contact_bag(path)
+    (series,) = data.series
+    assert series.material == mat
+    np.testing.assert_array_equal(series.measured, values)
+    np.testing.assert_array_equal(series.f_ext, forces)
+    np.testing.assert_allclose(series.t, 0.01 * np.arange(20), rtol=0, atol=1e-12)
+
+
 # --- round trip, split, recovery ------------------------------------------------------------------
 def assert_same_contact_data(a: ContactData, b: ContactData, truth=True):
     assert [s.material for s in a.series] == [s.material for s in b.series]
