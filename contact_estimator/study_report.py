@@ -460,9 +460,13 @@ def build_report(results: dict, figures: Sequence = ()) -> str:
     missing = [c for c in grid_cells if (cells.get(c) or {}).get('status') != 'ok']
     grid = cfg.get('grid') or {}
     wall = sum(c.get('wall_s', 0) for c in ok)
-    parts = [
-        '# Contact-estimator study report',
-        '',
+    parts = ['# Contact-estimator study report', '']
+    if cfg.get('label'):
+        parts += [f'> **{cfg["label"]}**', '']
+    if missing:
+        parts += [f'> **Incomplete run: {len(ok)} of {len(grid_cells)} cells of its grid are in these '
+                  'results** (the tables show what was measured; `(n=k)` marks fewer seeds).', '']
+    parts += [
         f'- Study config hash `{results.get("config_hash")}`'
         + (' — **quick preset (smoke run, not for conclusions)**' if cfg.get('quick') else ''),
         f'- Grid: densities {grid.get("densities")}, noise σ {grid.get("noise")}, scopes '

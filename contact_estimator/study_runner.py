@@ -113,23 +113,23 @@ def cell_id(c: dict) -> str:
 
 
 def expand_cells(cfg: dict) -> List[dict]:
-    """Every cell of the grid (deterministic order): the ablation grid, then the UDE cells."""
+    """Every cell of the grid (deterministic order): per seed, the ablation grid then the UDE cells."""
     grid = cfg['grid']
     colls = list(grid.get('collocation') or ['paper'])
     cells = []
-    for density in grid['densities']:
-        for noise in grid['noise']:
-            for scope in grid['scopes']:
-                for method in grid['methods']:
-                    for coll in (colls if method in PHYSICS_METHODS else ['none']):
-                        for seed in grid['seeds']:
+    # seeds outermost: an interrupted (or time-boxed) run holds complete seeds of the whole grid
+    for seed in grid['seeds']:
+        for density in grid['densities']:
+            for noise in grid['noise']:
+                for scope in grid['scopes']:
+                    for method in grid['methods']:
+                        for coll in (colls if method in PHYSICS_METHODS else ['none']):
                             cells.append({'kind': 'ablation', 'density': density,
                                           'noise': float(noise), 'scope': scope, 'method': method,
                                           'collocation': coll, 'seed': int(seed)})
-    ude = cfg.get('ude') or {}
-    for cond in ude.get('conditions') or []:
-        for coll in ude.get('collocation') or ['paper']:
-            for seed in grid['seeds']:
+        ude = cfg.get('ude') or {}
+        for cond in ude.get('conditions') or []:
+            for coll in ude.get('collocation') or ['paper']:
                 cells.append({'kind': 'ude', 'density': cond['density'],
                               'noise': float(cond['noise']), 'scope': cond['scope'],
                               'method': 'ude', 'collocation': coll, 'seed': int(seed)})
@@ -227,6 +227,8 @@ def evaluate_model(model, ds, data, phys, cell: dict, cfg: dict):
         return per_mat_nmae
 
     reg = split_metrics(ds.test, '')
+    if cell['scope'] == 'extrap':     # the temporal-extrapolation metric of Table 6, named as such
+        add('extrap_mae_delta', next(v for m, v, mat in recs if m == 'mae_delta' and mat is None))
     zs = split_metrics(ds.zero_shot, 'zs_') if len(ds.zero_shot) else {}
     if reg and zs:
         add('zs_gap_nmae_delta', metrics.relative_gap(np.mean(list(zs.values())),
@@ -523,6 +525,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--report-only', action='store_true',
                    help='do not train: rewrite report.md and figures from results.json')
     p.add_argument('--no-figures', action='store_true', help='skip the PNG figures')
+    p.add_argument('--label', default=None,
+                   help='a line shown at the top of report.md (e.g. what subset this run is)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     return p
 
@@ -533,6 +537,8 @@ def main(argv: Optional[List[str]] = None) -> int:
         cfg = load_study_config(args.config, quick=args.quick)
         if args.seeds is not None:
             cfg['grid']['seeds'] = list(args.seeds)
+        if args.label:
+            cfg['label'] = args.label
         out_dir = Path(args.out)
         if args.list_cells:
             existing = load_results(out_dir / 'results.json') or {}
@@ -549,6 +555,8 @@ def main(argv: Optional[List[str]] = None) -> int:
             if results is None:
                 print(f'study: no results.json in {out_dir}', file=sys.stderr)
                 return 2
+            if args.label:
+                results.setdefault('config', {})['label'] = args.label
             from .study_report import write_report
             figs = []
             if not args.no_figures:
