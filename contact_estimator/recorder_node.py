@@ -56,17 +56,7 @@ def qos_to_record(qos) -> dict:
 
 def flush_bag(writer) -> None:
     """Close the open chunk and push it to the OS, so a killed process leaves it readable."""
-    if hasattr(writer, 'flush'):
-        writer.flush()
-        return
-    f = getattr(writer, '_file', None)
-    if f is None:
-        return
-    # Fallback while BagWriter has no flush(): mcap's Writer finalises a chunk privately.
-    finalize = getattr(f.mcap, '_Writer__finalize_chunk', None)
-    if finalize is not None:
-        finalize()
-    f.stream.flush()
+    writer.flush()
 
 
 def _build_node_class():

@@ -65,13 +65,13 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
                 {'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': TOPIC},
                 ros_env, tmp_path, 'est')
     rec = start('recorder_node', 'contact_recorder',
-                {'output': str(bag), 'topics': ['/contact/material_3/*', '/contact_estimator/*', '/diagnostics'],
+                {'output': str(bag), 'topics': ['/contact/*', '/contact_estimator/*', '/diagnostics'],
                  'discovery_period': 0.2}, ros_env, tmp_path, 'rec')
     try:
         for out in ('wrench', 'admissibility', 'state'):
             wait_for_text(rec, f'recording /contact_estimator/{out}', 45)
         rep = start('replay_node', 'contact_replay',
-                    {'source': 'synthetic', 'materials': ['material_3'], 't_end': 2.0, 'rate': 4.0,
+                    {'source': 'synthetic', 'materials': ['material_1', 'material_3'], 't_end': 2.0, 'rate': 4.0,
                      'stamp_mode': 'shift', 'noise_sigma': 0.01, 'seed': 5,
                      'wait_for_subscribers': ['*=1', f'{TOPIC}=2'], 'wait_timeout': 30.0},
                     ros_env, tmp_path, 'rep')
@@ -136,12 +136,23 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
     assert float(vals['processing_latency_p99_us']) > 0
     assert abs(float(vals['inadmissible_share']) - float(np.mean(flag == 0.0))) < 1e-6
 
-    # Record -> train loop: the recorded bag reads as contact data again (the measured stream intact).
-    from contact_estimator.dataset import ContactData
+    # Record -> train -> estimate: the recorded bag reads as contact data again (streams intact,
+    # descriptors caught), trains a model, and that model predicts.
+    from contact_estimator.config import deep_update, load_yaml
+    from contact_estimator.dataset import ContactData, build_dataset
+    from contact_estimator.training import train_model, training_config
     data = ContactData.from_bag(bag)
+    assert sorted(m.name for m in data.materials) == ['material_1', 'material_3']
     series = data.get('material_3')
+    assert series.material == mat
     np.testing.assert_allclose(series.measured, np.array([m.position for m in measured]))
     np.testing.assert_allclose(series.t, t, atol=1e-9)
+    cfg = deep_update(load_yaml('dataset'), {'time': {'t_end': 2.0}})
+    ds = build_dataset(data, 'sparse', None, dataset_cfg=cfg)
+    tc = training_config('quick', overrides={'schedule': {'stage1': {'epochs': 10}, 'stage2': {'epochs': 5},
+                                                          'stage3': {'max_iter': 2}}})
+    retrained = train_model(ds, 'data', tc, seed=0, progress=False)
+    assert np.all(np.isfinite(retrained.predict('material_3', t).f_n))
 
 
 class Probe:
