@@ -79,6 +79,17 @@ TOPIC_TABLE = (
 )
 
 
+def topic_table_markdown() -> str:
+    """The topic table (topic, type, content, offered QoS) as Markdown, for the README."""
+    lines = ['| topic | type | content | offered QoS |', '|---|---|---|---|']
+    for topic, type_name, content in TOPIC_TABLE:
+        kind = topic.rsplit('/', 1)[1]
+        q = qos_for(kind)[0]
+        lines.append(f'| `{topic}` | `{type_name}` | {content} | {q["reliability"]}, '
+                     f'{q["durability"]}, {q["history"]} {q["depth"]} |')
+    return '\n'.join(lines)
+
+
 def topic_name(material: str, kind: str) -> str:
     if kind not in KINDS:
         raise ValueError(f'unknown contact topic kind {kind!r}; expected one of {list(KINDS)}')
@@ -351,6 +362,8 @@ def write_contact_bag(path, data: ContactData, qos: Optional[Dict[str, List[dict
     under 'contact_estimator/*' (JSON strings). Returns the bag path.
     """
     data.validate()
+    if not data.series:
+        raise ValueError('contact data holds no material series: nothing to write')
     qos = dict(qos or {})
     bad = [k for k in qos if k not in KINDS]
     if bad:

@@ -773,3 +773,15 @@ def test_struct_layout_of_a_joint_state_message():
     parsed = ct.parse_joint_state(b)
     assert parsed['name'] == ['delta', 'v', 'z'] and parsed['position'] == [1.0, 2.0, 3.0]
     assert parsed['velocity'] == [] and parsed['effort'] == []
+
+
+def test_topic_table_matches_the_written_topics(bag):
+    table = ct.topic_table_markdown()
+    reader = BagReader(bag)
+    kinds = {ct.parse_topic(t)[1]: i.type for t, i in reader.topics.items()}
+    assert kinds == ct.KINDS
+    for kind, type_name in ct.KINDS.items():
+        assert f'`/contact/<material>/{kind}` | `{type_name}`' in table
+    assert ct.parse_topic('/contact/material_1/measured_state') == ('material_1', 'measured_state')
+    assert ct.parse_topic('/contact/material_1/other') is None
+    assert ct.parse_topic('/elsewhere/material_1/measured_state') is None
