@@ -321,3 +321,19 @@ def test_node_help_and_bad_parameters(ros_env, tmp_path):
                            '-p', f'bag_path:={tmp_path / "missing"}'], env=ros_env, capture_output=True,
                           text=True, timeout=60)
     assert proc.returncode == 1 and 'missing' in proc.stderr and 'Traceback' not in proc.stderr, proc.stderr
+
+
+def test_restamp_cdr_patches_only_the_header_stamp():
+    """stamp_mode shift/now on raw bag data: the 8 stamp bytes after the CDR header, nothing else."""
+    from contact_estimator.contact_messages import joint_state
+    from contact_estimator.replay_node import read_cdr_stamp, restamp_cdr
+    from rclpy.serialization import deserialize_message, serialize_message
+    from sensor_msgs.msg import JointState
+    data = serialize_message(joint_state(1_700_000_000_123_456_789, [1.0, -2.0, 3.5], 'contact'))
+    assert read_cdr_stamp(data) == 1_700_000_000_123_456_789
+    patched = restamp_cdr(data, 1_800_000_001_000_000_007)
+    assert len(patched) == len(data) and patched[12:] == data[12:] and patched[:4] == data[:4]
+    msg = deserialize_message(patched, JointState)
+    assert (msg.header.stamp.sec, msg.header.stamp.nanosec) == (1_800_000_001, 7)
+    assert list(msg.position) == [1.0, -2.0, 3.5] and msg.header.frame_id == 'contact'
+    assert restamp_cdr(b'\x00\x07\x00\x00' + data[4:], 5) is None   # not plain CDR: left alone
