@@ -14,7 +14,9 @@ Phases per node:
      KEEP_LAST 1000 queues hold, so nothing is overwritten); throughput = outputs received per
      second from the first send to the last output (median of the bursts).
 The estimator runs with its default executor (rclpy.experimental EventsExecutor); in the full run it
-is measured with the SingleThreadedExecutor as well (`estimator_single_threaded`).
+is measured with the SingleThreadedExecutor as well (`estimator_single_threaded`), and the echo node
+with the EventsExecutor too (`echo_events`, ratios in `ratios_vs_echo_events`). The goal ratios use
+the bare echo node (`echo`: rclpy.spin, the default executor).
 Ratios against the echo node: throughput, p99 latency. Also single-sample ContactModel.predict time.
 Goals (issue 6): 0 drops at 1 kHz, p99 added latency <= 1 ms, throughput >= 0.9x echo, inference <= 50 us.
 """
@@ -36,7 +38,7 @@ OUT_TOPIC = '/bench/wrench'
 
 
 # ---------------------------------------------------------------- the bare echo node (a subprocess)
-def echo_main() -> int:
+def echo_main(events: bool = False) -> int:
     import rclpy
     from geometry_msgs.msg import WrenchStamped
     from rclpy.executors import ExternalShutdownException
@@ -56,7 +58,14 @@ def echo_main() -> int:
     node.create_subscription(JointState, IN_TOPIC, on_state, qos)
     print('echo ready', flush=True)
     try:
-        rclpy.spin(node)
+        if events:
+            from rclpy.experimental import EventsExecutor
+            executor = EventsExecutor()
+            executor.add_node(node)
+            while rclpy.ok():   # (EventsExecutor.spin() ran no callbacks here; spin_once does)
+                executor.spin_once(timeout_sec=0.05)
+        else:
+            rclpy.spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
@@ -267,6 +276,7 @@ def run(quick: bool = False) -> dict:
             }
             if not quick:
                 nodes['estimator_single_threaded'] = est_cmd + ['-p', 'executor:=single_threaded']
+                nodes['echo_events'] = nodes['echo'] + ['--events']
             for name, cmd in nodes.items():
                 proc, log = _start(cmd, env, tmp / f'{name}.log')
                 try:
@@ -282,6 +292,13 @@ def run(quick: bool = False) -> dict:
 
         def ratio(a, b):
             return round(a / b, 3) if a and b else None
+        if 'echo_events' in results:
+            ev = results['echo_events']
+            results['ratios_vs_echo_events'] = {
+                'throughput': ratio(est['saturation'].get('throughput_per_s'),
+                                    ev['saturation'].get('throughput_per_s')),
+                'p99_added_latency': ratio(est['fixed_rate']['added_latency_us']['p99'],
+                                           ev['fixed_rate']['added_latency_us']['p99'])}
         results['ratios'] = {
             'throughput_vs_echo': ratio(est['saturation'].get('throughput_per_s'),
                                         echo['saturation'].get('throughput_per_s')),
@@ -306,6 +323,6 @@ def run(quick: bool = False) -> dict:
 
 if __name__ == '__main__':
     if '--echo' in sys.argv:
-        sys.exit(echo_main())
+        sys.exit(echo_main(events='--events' in sys.argv))
     import json
     print(json.dumps(run(quick='--quick' in sys.argv), indent=2))
