@@ -8,11 +8,11 @@ seeds (sample std, ddof = 1; n = number of seeds shown where it is not the full 
 import math
 from collections import defaultdict
 from pathlib import Path
-from typing import Dict, List, Optional, Sequence
+from typing import Dict, List, Sequence
 
 import numpy as np
 
-from .metrics import mean_std, relative_gap
+from .metrics import mean_std
 
 NA = 'n/a (not in issue)'
 DASH = '—'
@@ -114,6 +114,8 @@ def cond_name(cond) -> str:
 
 
 def md_table(header: Sequence[str], rows: List[Sequence[str]]) -> str:
+    if not rows:
+        return '_no cells of this kind in these results_'
     lines = ['| ' + ' | '.join(header) + ' |', '|' + '|'.join('---' for _ in header) + '|']
     lines += ['| ' + ' | '.join(str(c) for c in row) + ' |' for row in rows]
     return '\n'.join(lines)
@@ -142,7 +144,7 @@ def table1(R: Results) -> str:
             cells = [fmt(*R.ms(cond, method, coll, m), full_n=full_n)
                      for m in ('mae_delta', 'mae_v', 'mae_f_n', 'mae_f_t', 'rms_residual')]
             cells.append(fmt_pct(*R.ms(cond, method, coll, 'violation_rate', scale=100),
-                                 full_n=full_n))
+                                 full_n=full_n, digits=2))
             rows.append([cond_name(cond), variant_name(method, coll)] + cells + [NA])
     return md_table(header, rows)
 

@@ -113,26 +113,28 @@ def cell_id(c: dict) -> str:
 
 
 def expand_cells(cfg: dict) -> List[dict]:
-    """Every cell of the grid (deterministic order): per seed, the ablation grid then the UDE cells."""
+    """Every cell of the grid, in run order (see below)."""
     grid = cfg['grid']
     colls = list(grid.get('collocation') or ['paper'])
     cells = []
-    # seeds outermost: an interrupted (or time-boxed) run holds complete seeds of the whole grid
+    ude = cfg.get('ude') or {}
+    # Order: seeds outermost, so an interrupted (or time-boxed) run holds complete seeds; within a
+    # seed the UDE cells first, then interp before extrap and dense/sparse side by side, so a partial
+    # run fills every table and the sparse-vs-dense comparison early.
     for seed in grid['seeds']:
-        for density in grid['densities']:
-            for noise in grid['noise']:
-                for scope in grid['scopes']:
-                    for method in grid['methods']:
-                        for coll in (colls if method in PHYSICS_METHODS else ['none']):
-                            cells.append({'kind': 'ablation', 'density': density,
-                                          'noise': float(noise), 'scope': scope, 'method': method,
-                                          'collocation': coll, 'seed': int(seed)})
-        ude = cfg.get('ude') or {}
         for cond in ude.get('conditions') or []:
             for coll in ude.get('collocation') or ['paper']:
                 cells.append({'kind': 'ude', 'density': cond['density'],
                               'noise': float(cond['noise']), 'scope': cond['scope'],
                               'method': 'ude', 'collocation': coll, 'seed': int(seed)})
+        for scope in grid['scopes']:
+            for noise in grid['noise']:
+                for density in grid['densities']:
+                    for method in grid['methods']:
+                        for coll in (colls if method in PHYSICS_METHODS else ['none']):
+                            cells.append({'kind': 'ablation', 'density': density,
+                                          'noise': float(noise), 'scope': scope, 'method': method,
+                                          'collocation': coll, 'seed': int(seed)})
     seen, out = set(), []
     for c in cells:
         c['id'] = cell_id(c)
@@ -179,8 +181,7 @@ def evaluate_model(model, ds, data, phys, cell: dict, cfg: dict):
 
     def split_metrics(samples, prefix):
         """Pooled + per-material metrics of predictions on `samples` (ground truth y_true)."""
-        cols = {k: [] for k in ('pd', 'pv', 'pfn', 'pft', 'truth', 'k', 's0', 'mu', 'cn', 'vs',
-                                'r1', 'r2', 'r3', 'fn_true', 'ft_true')}
+        cols = {k: [] for k in ('pd', 'pv', 'pfn', 'pft', 'truth', 'k', 's0', 'mu', 'r1', 'r2', 'r3')}
         per_mat_nmae = {}
         for idx, mask in _groups(samples):
             mat = mats[idx]
@@ -401,6 +402,7 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
     results.update({'config': dict(cfg, training_resolved=training_cfg, dataset=dataset_cfg,
                                    materials=[m.to_dict() for m in materials]),
                     'versions': versions(), 'grid_cells': [c['id'] for c in cells]})
+    commit = results['versions'].get('git_commit')
     done = {cid for cid, info in results['cells'].items() if info.get('status') == 'ok'}
     todo = [c for c in cells if c['id'] not in done]
     skipped = len(cells) - len(todo)
@@ -426,6 +428,7 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
                     np.savez_compressed(out_dir / 'cells' / f'{cid}.npz', **res['arrays'])
                 results['cells'][cid] = {'status': 'ok', 'wall_s': round(res['wall_s'], 3),
                                          'finished': time.strftime('%Y-%m-%dT%H:%M:%S'),
+                                         'git_commit': commit,
                                          'cell': {k: v for k, v in cell.items() if k != 'id'},
                                          **res['info']}
                 results['failures'].pop(cid, None)
@@ -522,6 +525,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help='print the cells of the grid (and which are done in --out) and exit')
     p.add_argument('--seeds', type=int, nargs='+', default=None,
                    help='override the grid seeds (e.g. --seeds 0 for a 1-seed subset)')
+    p.add_argument('--collocation', nargs='+', choices=('paper', 'dense'), default=None,
+                   help='override the collocation options of the physics and UDE cells')
     p.add_argument('--report-only', action='store_true',
                    help='do not train: rewrite report.md and figures from results.json')
     p.add_argument('--no-figures', action='store_true', help='skip the PNG figures')
@@ -537,6 +542,10 @@ def main(argv: Optional[List[str]] = None) -> int:
         cfg = load_study_config(args.config, quick=args.quick)
         if args.seeds is not None:
             cfg['grid']['seeds'] = list(args.seeds)
+        if args.collocation is not None:
+            cfg['grid']['collocation'] = list(args.collocation)
+            if cfg.get('ude'):
+                cfg['ude']['collocation'] = list(args.collocation)
         if args.label:
             cfg['label'] = args.label
         out_dir = Path(args.out)
