@@ -32,6 +32,9 @@ architecture:
     # z = z_factor * v_s * u (|z| <= v_s for the reduced LuGre model from z(0) = 0)
     amplitude_factor: 2.0
     z_factor: 1.2
+    # delta, v scales also times (k_ref / k)^p, k_ref = geometric mean k of the training
+    # materials (quasi-static delta ~ F_ext / k); 0 disables
+    stiffness_power: 1.0
   ude:
     hidden: [32, 16]
     s0: 100.0              # log s initialised to log(100)
@@ -63,12 +66,16 @@ schedule:
     weight_decay: 1.0e-4
     clip_value: 0.3        # element-wise gradient clipping
     patience: 150          # early stopping on the validation loss (best weights restored)
+    # mini-batches of the training rows per epoch (null: full batch). Full batch at lr 1e-4 gives
+    # only 1300 Adam steps and underfits (measured val nMSE 0.131 vs 0.029 with 256, data, dense)
+    batch_size: 256
   stage2:                  # physics (data-only models: same stage without physics terms)
     epochs: 800
     lr: 5.0e-5
     betas: [0.9, 0.999]
     weight_decay: 5.0e-5
     clip_value: 0.3
+    batch_size: 256
   stage3:                  # L-BFGS on the stage-2 objective (residual weights frozen)
     max_iter: 300
     tolerance_grad: 1.0e-6
@@ -96,15 +103,15 @@ presets:
     architecture:
       state: {hidden: [128, 128, 64, 32]}
     schedule:
-      stage1: {epochs: 300, lr: 2.0e-3, patience: 100}
-      stage2: {epochs: 300, lr: 5.0e-4}
+      stage1: {epochs: 200, lr: 1.0e-3, patience: 80}
+      stage2: {epochs: 200, lr: 5.0e-4}
       stage3: {max_iter: 150}
       ude_g: {epochs: 300, lr: 2.0e-2}
   quick:                   # tests / CI: seconds
     architecture:
       state: {hidden: [64, 64, 32]}
     schedule:
-      stage1: {epochs: 200, lr: 3.0e-3, patience: 60}
-      stage2: {epochs: 200, lr: 1.0e-3}
+      stage1: {epochs: 200, lr: 3.0e-3, patience: 60, batch_size: null}
+      stage2: {epochs: 200, lr: 1.0e-3, batch_size: null}
       stage3: {max_iter: 200}
       ude_g: {epochs: 200, lr: 2.0e-2}

@@ -11,7 +11,10 @@
       delta = a_delta * s_delta(e) * u_delta,  v = a_v * s_v(e) * u_v,  z = z_factor * v_s * u_z
   a = the data scaler (per channel, initialised to amplitude_factor * max |y| of the training
   targets, trainable in stage 1, frozen afterwards); s(e) = scaling net; z is scaled by
-  z_factor * v_s of the material (a descriptor) because |z| <= v_s holds for the reduced LuGre
+  z_factor * v_s of the material (a descriptor); with output.stiffness_power p > 0 the delta and v
+  scales are also multiplied by (k_ref / k)^p (quasi-static response delta ~ F_ext / k; k_ref the
+  geometric mean stiffness of the training materials), so the scaling net learns a factor ~1
+  instead of the 15x spread of amplitudes over the material table, because |z| <= v_s holds for the reduced LuGre
   model started at z = 0 (z_factor 1.2 keeps the tanh out of saturation in the sliding regime).
 - `UDEDamping`: g_theta(v, e) = v * s * softplus(h_theta(e)), s = exp(log_s0) learnable,
   h: 32-16-1 (swish, swish, linear). Linear in v by construction.
@@ -163,6 +166,10 @@ class ContactNet(nn.Module):
         # headroom so that the tanh is not driven into saturation at the extremes of the data
         self.amplitude_factor = float(out.get('amplitude_factor', 2.0))
         self.z_factor = float(out.get('z_factor', 1.2))
+        # stiffness prior: delta and v scales times (k_ref / k)^p (quasi-static delta ~ F / k);
+        # k_ref = geometric mean k of the training materials (set before training)
+        self.stiffness_power = float(out.get('stiffness_power', 0.0))
+        self.register_buffer('k_ref', torch.tensor(1.0))
         self.g = None
         if ude:
             u = arch.get('ude', {})
@@ -173,6 +180,8 @@ class ContactNet(nn.Module):
         """Per-material embedding (M, D) and physical output scales (M, 3) for descriptors (M, 4)."""
         e = self.embedding(descriptors)
         s = self.scaling(e) * torch.exp(self.log_amp)
+        if self.stiffness_power:
+            s = s * (self.k_ref / descriptors[:, 0:1]) ** self.stiffness_power
         scale = torch.cat([s, self.z_factor * descriptors[:, 3:4]], dim=1)   # z scaled by v_s
         return e, scale
 

@@ -10,7 +10,8 @@ then a g-only stage on R2). Schedule (config/training.yaml `schedule`):
   stage 2  physics terms added (data-only models: the same stage without them);
   stage 3  L-BFGS (strong-Wolfe) on the stage-2 objective with the residual weights frozen;
   ude_g    UDE only: state net, embedding and scaling net frozen, only g_theta trained on R2.
-Training is full batch (N <= a few thousand rows).
+Adam stages run full batch, or in mini-batches of schedule.stage{1,2}.batch_size (the training rows
+permuted per epoch; dense collocation rows split into as many chunks); L-BFGS is always full batch.
 
 Determinism: torch.manual_seed(seed) + torch.use_deterministic_algorithms(True) during training;
 bit-identical results need the same seed, the same torch build and the same thread count
@@ -99,6 +100,11 @@ class _Rows:
     def __len__(self):
         return len(self.t)
 
+    def take(self, idx) -> '_Rows':
+        out = _Rows.__new__(_Rows)
+        out.mi, out.t, out.y, out.f_ext = self.mi[idx], self.t[idx], self.y[idx], self.f_ext[idx]
+        return out
+
 
 def _mass(cfg: dict) -> float:
     mass = cfg.get('loss', {}).get('physics', {}).get('mass')
@@ -131,8 +137,13 @@ class _Problem:
             s = y.std(dim=0, unbiased=False) if len(y) > 1 else y.abs().mean(dim=0)
             scale[m] = torch.clamp(s, min=1e-6)
         self.loss_scale = scale
-        # initial output amplitude (data scaler): max |y| per channel over the training targets
-        self.amp0 = torch.clamp(self.train.y[:, :2].abs().max(dim=0).values, min=1e-6)
+        # stiffness prior of the output scaling (networks.ContactNet): k_ref = geometric mean k
+        power = float(cfg.get('architecture', {}).get('output', {}).get('stiffness_power', 0.0))
+        self.k_ref = torch.exp(torch.log(self.k[self.train_mats]).mean())
+        prior = (self.k[self.train.mi] / self.k_ref) ** power
+        # initial output amplitude (data scaler): max |y / prior| per channel over the training targets
+        self.amp0 = torch.clamp((self.train.y[:, :2] * prior[:, None]).abs().max(dim=0).values,
+                                min=1e-6)
         if collocation == 'paper':
             self.coll = self.train
             self.coll_is_train = True
@@ -176,17 +187,18 @@ class _Objective:
     def data_loss(self, pred, rows: _Rows):
         return (((pred - rows.y) / self.p.loss_scale[rows.mi]) ** 2).mean()
 
-    def terms(self, physics: bool, penalty: bool, update_weights: bool = False) -> Dict[str, torch.Tensor]:
+    def terms(self, physics: bool, penalty: bool, update_weights: bool = False,
+              batch=None) -> Dict[str, torch.Tensor]:
+        """Loss terms on the full data, or on `batch` = (train rows, collocation rows)."""
         p, net = self.p, self.net
         e_all, scale_all = net.material_terms(p.desc)
         out = {'contrastive': self.contrastive(e_all)}
-        tr = p.train
+        tr, c = (p.train, p.coll) if batch is None else batch
         if not physics:
             pred = net.forward_rows(e_all[tr.mi], scale_all[tr.mi], tr.t)
             out['data'] = self.data_loss(pred, tr)
             out['total'] = out['data'] + self.con_weight * out['contrastive']
             return out
-        c = p.coll
         n = len(c)
         mi3 = c.mi.repeat(3)
         t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
@@ -250,8 +262,36 @@ def _trainable(net):
     return [p for p in net.parameters() if p.requires_grad]
 
 
+class _Batches:
+    """Mini-batches of one epoch: a permutation of the training rows in chunks of batch_size and,
+    for dense collocation, the collocation rows split into as many chunks (each epoch covers all
+    rows once). batch_size null/0 or >= N: one full batch. Deterministic by seed."""
+
+    def __init__(self, prob: '_Problem', batch_size, seed: int):
+        self.p = prob
+        n = len(prob.train)
+        self.full = not batch_size or int(batch_size) >= n
+        self.n = 1 if self.full else int(math.ceil(n / int(batch_size)))
+        self.gen = torch.Generator().manual_seed(int(seed) + 1_000_003)
+
+    def epoch(self):
+        if self.full:
+            yield None
+            return
+        p = self.p
+        tr_chunks = torch.randperm(len(p.train), generator=self.gen).chunk(self.n)
+        if p.coll_is_train:
+            for idx in tr_chunks:
+                rows = p.train.take(idx)
+                yield rows, rows
+        else:
+            co_chunks = torch.randperm(len(p.coll), generator=self.gen).chunk(self.n)
+            for idx, cidx in zip(tr_chunks, co_chunks):
+                yield p.train.take(idx), p.coll.take(cidx)
+
+
 def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bool,
-                progress: bool, log_every: int, early_stopping: bool) -> dict:
+                progress: bool, log_every: int, early_stopping: bool, seed: int = 0) -> dict:
     net = obj.net
     params = _trainable(net)
     epochs = int(st.get('epochs', 0))
@@ -263,24 +303,31 @@ def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bo
                             weight_decay=float(st.get('weight_decay', 0.0)))
     clip = st.get('clip_value')
     patience = int(st.get('patience', 0) or 0)
+    batches = _Batches(obj.p, st.get('batch_size'), seed)
     best, best_state, best_epoch, bad = math.inf, None, -1, 0
     t0 = time.perf_counter()
     bar = _bar(epochs, name, progress)
     try:
         for epoch in range(epochs):
-            opt.zero_grad(set_to_none=True)
-            terms = obj.terms(physics, penalty, update_weights=physics)
-            loss = terms['total']
-            if not torch.isfinite(loss):
-                raise FloatingPointError(f'{name}: non-finite loss at epoch {epoch}: {_floats(terms)}')
-            loss.backward()
-            if clip is not None:
-                nn.utils.clip_grad_value_(params, float(clip))
-            opt.step()
-            hist["loss"].append(float(loss.detach()))
-            for key, value in terms.items():
+            sums = {}
+            for batch in batches.epoch():
+                opt.zero_grad(set_to_none=True)
+                terms = obj.terms(physics, penalty, update_weights=physics, batch=batch)
+                loss = terms['total']
+                if not torch.isfinite(loss):
+                    raise FloatingPointError(f'{name}: non-finite loss at epoch {epoch}: '
+                                             f'{_floats(terms)}')
+                loss.backward()
+                if clip is not None:
+                    nn.utils.clip_grad_value_(params, float(clip))
+                opt.step()
+                for key, value in terms.items():
+                    sums[key] = sums.get(key, 0.0) + float(value.detach()) / batches.n
+            terms = sums
+            hist['loss'].append(sums['total'])
+            for key, value in sums.items():
                 if key != 'total':
-                    hist['components'].setdefault(key, []).append(float(value.detach()))
+                    hist['components'].setdefault(key, []).append(value)
             val = obj.val_loss() if early_stopping else None
             if val is not None:
                 hist['val'].append(val)
@@ -288,7 +335,7 @@ def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bo
             if physics and (epoch % log_every == 0 or epoch == epochs - 1):
                 hist['weights_trace'].append({'epoch': epoch, **obj.weights.weights()})
             if epoch % log_every == 0 or epoch == epochs - 1:
-                post = {k: f'{float(v):.3g}' for k, v in terms.items() if k != 'contrastive'}
+                post = {k: f'{v:.3g}' for k, v in terms.items() if k != 'contrastive'}
                 if val is not None:
                     post['val'] = f'{val:.3g}'
                 bar.set_postfix(post, refresh=False)
@@ -420,7 +467,7 @@ def _ude_g_stage(obj: _Objective, st: dict, progress: bool, log_every: int) -> d
             if clip_norm is not None:
                 nn.utils.clip_grad_norm_(params, float(clip_norm))
             opt.step()
-            hist["loss"].append(float(loss.detach()))
+            hist['loss'].append(float(loss.detach()))
             if epoch % log_every == 0:
                 bar.set_postfix({'r2': f'{float(loss):.3g}'}, refresh=False)
             bar.update(1)
@@ -458,6 +505,7 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
         net.embedding.normalizer.std.copy_(std)
         with torch.no_grad():
             net.log_amp.copy_(torch.log(prob.amp0 * net.amplitude_factor))
+            net.k_ref.copy_(prob.k_ref)
         obj = _Objective(net, prob, method, cfg)
         physics = method in PHYSICS_METHODS
         penalty = method == 'pinn_penalty'
@@ -468,13 +516,13 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
         if net.g is not None:
             net.g.requires_grad_(False)          # g_theta unused by stage 1
         history['stage1'] = _adam_stage(obj, sched.get('stage1', {}), 'stage1 data', False, False,
-                                        progress, log_every, early_stopping=True)
+                                        progress, log_every, early_stopping=True, seed=seed)
         if net.g is not None:
             net.g.requires_grad_(True)
         net.log_amp.requires_grad_(False)        # data scaler frozen after stage 1
         history['stage2'] = _adam_stage(obj, sched.get('stage2', {}), 'stage2 physics' if physics
                                         else 'stage2 data', physics, penalty, progress, log_every,
-                                        early_stopping=False)
+                                        early_stopping=False, seed=seed + 1)
         history['stage3'] = _lbfgs_stage(obj, sched.get('stage3', {}), physics, penalty, progress)
         if method == 'ude':
             history['ude_g'] = _ude_g_stage(obj, sched.get('ude_g', {}), progress, log_every)
