@@ -94,7 +94,14 @@ def run(quick: bool = False) -> dict:
                                    for m in ds.materials}
         out['models'][method] = rec
         models[method] = model
+    # the data-only model again with 2 torch threads (on a quiet 2-core machine; on a busy one
+    # OpenMP barriers make 2 threads much slower)
+    t0, c0 = time.perf_counter(), time.process_time()
+    train_model(ds, 'data', deep_update(cfg, {'runtime': {'threads': 2}}), seed=0, progress=False)
+    out['data_threads2'] = {'wall_s': round(time.perf_counter() - t0, 3),
+                            'cpu_s': round(time.process_time() - c0, 3)}
     base = out['models']['data']['wall_s']
+    out['data_threads2']['ratio_vs_data'] = round(out['data_threads2']['wall_s'] / base, 3)
     for rec in out['models'].values():
         rec['ratio_vs_data'] = round(rec['wall_s'] / base, 3) if base > 0 else None
     # inference latency
