@@ -22,6 +22,7 @@ contact_replay:
     # wait_for_subscribers: ['*=1']
     qos_depth: 1000
     wait_timeout: 10.0
+    settle_time: 0.5
     exit_when_done: true
     linger: 1.0
     progress_period: 2.0

@@ -48,6 +48,9 @@ PARAMS = [
     Param('wait_for_subscribers', [], 'str[]',
           "before starting, wait until topics have subscribers: 'TOPIC=N' or '*=N' (every topic)"),
     Param('wait_timeout', 10.0, 'float', 'give up waiting for subscribers after this many s (then start)'),
+    Param('settle_time', 0.5, 'float',
+          's to wait after wait_for_subscribers is met: a writer can see a reader matched before the '
+          'reader has matched the writer, and reliable samples sent in that gap are lost'),
     Param('exit_when_done', True, 'bool', 'exit (rc 0) when the stream ends (not with loop)'),
     Param('linger', 1.0, 'float', 's to keep publishers alive after the last message before exiting'),
     Param('progress_period', 2.0, 'float', 'log progress every this many s (0 = never)'),
@@ -299,6 +302,7 @@ def _build_node_class():
                     self.pubs[topic].publish(msg)
             self.wait_rules = self._parse_wait(p['wait_for_subscribers'])
             self.wait_deadline = time.monotonic() + p['wait_timeout']
+            self.ready_at = None
             self.published = 0
             self.loops = 0
             self.started = None
@@ -339,6 +343,10 @@ def _build_node_class():
                     if now < self.wait_deadline:
                         return
                     self.get_logger().warning('wait_for_subscribers timed out; starting anyway')
+                elif self.wait_rules:
+                    self.ready_at = now if self.ready_at is None else self.ready_at
+                    if now - self.ready_at < self.p['settle_time']:
+                        return
                 self._start_pass(now)
             if self.finished_at is not None:
                 if now - self.finished_at >= self.p['linger'] and self.p['exit_when_done']:
