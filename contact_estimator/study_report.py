@@ -482,6 +482,11 @@ def build_report(results: dict, figures: Sequence = ()) -> str:
         f'- Cells: {len(ok)} done, {len(missing)} of this grid missing or failed'
         + (f' ({", ".join(missing[:10])}{"…" if len(missing) > 10 else ""})' if missing else '')
         + f'; summed cell wall time {wall / 60:.1f} min',
+        '- Cells trained at (git commit, models-code hash): '
+        + ', '.join(f'{c} ({n} cells)' for c, n in sorted(
+            {c: sum(1 for x in ok if (x.get('git_commit'), x.get('code_hash')) == c)
+             for c in {(x.get('git_commit'), x.get('code_hash')) for x in ok}}.items(),
+            key=lambda kv: str(kv[0]))),
         f'- Training preset: {(cfg.get("training") or {}).get("preset")}; versions: '
         + ', '.join(f'{k} {v}' for k, v in vers.items()),
         '- Metrics: MAE against the noise-free ground truth on the test split (training materials; '

@@ -88,6 +88,23 @@ def versions() -> dict:
     return out
 
 
+CODE_FILES = ('training.py', 'networks.py', 'residuals.py', 'contact_model.py', 'dataset.py',
+              'physics.py', 'ode_solver.py', 'forcing.py', 'materials.py', 'metrics.py',
+              'study_runner.py')
+
+
+def code_hash() -> str:
+    """Short hash of the source files that determine a cell's numbers (recorded per cell)."""
+    import hashlib
+    h = hashlib.sha256()
+    root = Path(__file__).resolve().parent
+    for name in CODE_FILES:
+        path = root / name
+        h.update(name.encode())
+        h.update(path.read_bytes() if path.exists() else b'<missing>')
+    return h.hexdigest()[:12]
+
+
 def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> dict:
     vers = versions()
     return {'training': training_cfg, 'dataset': dataset_cfg,
@@ -403,6 +420,7 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
                                    materials=[m.to_dict() for m in materials]),
                     'versions': versions(), 'grid_cells': [c['id'] for c in cells]})
     commit = results['versions'].get('git_commit')
+    source = code_hash()
     done = {cid for cid, info in results['cells'].items() if info.get('status') == 'ok'}
     todo = [c for c in cells if c['id'] not in done]
     skipped = len(cells) - len(todo)
@@ -428,7 +446,7 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
                     np.savez_compressed(out_dir / 'cells' / f'{cid}.npz', **res['arrays'])
                 results['cells'][cid] = {'status': 'ok', 'wall_s': round(res['wall_s'], 3),
                                          'finished': time.strftime('%Y-%m-%dT%H:%M:%S'),
-                                         'git_commit': commit,
+                                         'git_commit': commit, 'code_hash': source,
                                          'cell': {k: v for k, v in cell.items() if k != 'id'},
                                          **res['info']}
                 results['failures'].pop(cid, None)
