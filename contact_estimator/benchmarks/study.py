@@ -3,12 +3,16 @@
 quick=True : runs the whole `--quick` study (tiny grid, quick training preset) on the configured
              workers and reports its wall time and cells/min. Not representative of full training.
 quick=False: the full default study takes far longer than a benchmark should, so this trains a
-             sample of it — one cell per (method, collocation) variant of the default grid in one
-             condition (dense, first noise level, interp, first seed) with the full training
-             schedule, on the configured workers — and estimates the full default study as
-                 sum over the grid's cells of the mean sampled cell time of its variant
-                 / measured parallel speed-up (sum of cell times / sample wall time).
-             Dense is the larger data set, so the estimate errs on the slow side for sparse cells.
+             sample of it with the full training schedule on the configured workers: one cell per
+             (method, collocation) variant of the default grid (UDE included) in the condition
+             (dense, first noise level, interp, first seed), plus the paper-collocation variants in
+             the same condition at sparse density (cheap: few training rows). It estimates
+                 sum over the grid's cells of the sampled time of its (variant, density)
+                 / measured parallel speed-up (sum of cell times / sample wall time),
+             using the dense-density time where a (variant, sparse) pair was not sampled (the
+             dense-collocation variants, whose cost is dominated by the collocation points that
+             both densities share). Extrapolation cells train on 60 % of the window, so the estimate
+             errs on the slow side for them.
 Baseline in the same run: the sum of the cells' own wall times (serial equivalent), giving the
 parallel speed-up ratio.
 """
@@ -31,24 +35,36 @@ def run(quick: bool = False) -> dict:
     full_cells = study_runner.expand_cells(study_runner.load_study_config(quick=False))
     with tempfile.TemporaryDirectory(prefix='bench_study_') as tmp:
         if quick:
-            sample_cfg = cfg
+            samples = [cfg]
         else:
             grid = cfg['grid']
             cond = {'density': 'dense', 'noise': grid['noise'][0], 'scope': 'interp'}
-            sample_cfg = dict(cfg, grid=dict(grid, densities=[cond['density']],
-                                             noise=[cond['noise']], scopes=[cond['scope']],
-                                             seeds=[grid['seeds'][0]]),
-                              ude=dict(cfg.get('ude') or {}, conditions=[cond]))
+            one = dict(densities=[cond['density']], noise=[cond['noise']], scopes=[cond['scope']],
+                       seeds=[grid['seeds'][0]])
+            samples = [dict(cfg, grid=dict(grid, **one), ude=dict(cfg.get('ude') or {},
+                                                                    conditions=[cond])),
+                       dict(cfg, grid=dict(grid, **dict(one, densities=['sparse']),
+                                           collocation=['paper']),
+                            ude=dict(cfg.get('ude') or {}, conditions=[]))]
         t0 = time.perf_counter()
-        summary = study_runner.run_study(sample_cfg, tmp, workers=workers, progress=not quick,
-                                         make_report=quick, figures=quick, log=lambda *a: None)
+        study_wall, n_cells, n_ok, n_failed = 0.0, 0, 0, 0
+        for sample_cfg in samples:
+            summary = study_runner.run_study(sample_cfg, tmp, workers=workers, progress=not quick,
+                                             make_report=quick, figures=quick,
+                                             log=lambda *a: None)
+            study_wall += summary['wall_s']
+            n_cells += summary['cells']
+            n_ok += summary['ok']
+            n_failed += summary['failed']
         wall = time.perf_counter() - t0
         results = study_runner.load_results(study_runner.Path(tmp) / 'results.json')
-    cells = results['cells']
+        summary = {'cells': n_cells, 'ok': n_ok, 'failed': n_failed, 'wall_s': study_wall}
     per_variant = defaultdict(list)
-    for info in cells.values():
+    per_key = defaultdict(list)
+    for info in results['cells'].values():
         if info.get('status') == 'ok':
             per_variant[_variant(info['cell'])].append(info['wall_s'])
+            per_key[(_variant(info['cell']), info['cell']['density'])].append(info['wall_s'])
     serial = sum(sum(v) for v in per_variant.values())
     speedup = serial / summary['wall_s'] if summary['wall_s'] > 0 else None
     out = {'mode': 'quick study' if quick else 'sample of the full default study',
@@ -59,18 +75,23 @@ def run(quick: bool = False) -> dict:
            if summary['ok'] else None,
            'serial_cell_time_s': round(serial, 2),
            'ratio_parallel_speedup_vs_serial_cells': round(speedup, 3) if speedup else None,
-           'mean_cell_s_by_variant': {k: round(sum(v) / len(v), 2)
-                                      for k, v in sorted(per_variant.items())},
+           'mean_cell_s_by_variant_density': {f'{k[0]}@{k[1]}': round(sum(v) / len(v), 2)
+                                              for k, v in sorted(per_key.items())},
            'full_default_cells': len(full_cells)}
     if not quick and speedup:
+        def cell_time(c):
+            for key in ((_variant(c), c['density']), (_variant(c), 'dense')):
+                if key in per_key:
+                    return sum(per_key[key]) / len(per_key[key])
+            return None
+        times = [cell_time(c) for c in full_cells]
+        missing = sorted({_variant(c) for c, t in zip(full_cells, times) if t is None})
+        est = sum(t for t in times if t is not None) / speedup
         counts = Counter(_variant(c) for c in full_cells)
-        missing = sorted(set(counts) - set(per_variant))
-        est_serial = sum(n * (sum(per_variant[k]) / len(per_variant[k]))
-                         for k, n in counts.items() if k in per_variant)
-        est = est_serial / speedup
         out.update({'full_default_estimate_s': round(est, 1),
                     'full_default_estimate_min': round(est / 60, 1),
                     'full_default_cells_per_min_estimate': round(len(full_cells) / (est / 60), 3),
+                    'full_default_cells_by_variant': dict(sorted(counts.items())),
                     'variants_not_sampled': missing,
                     'goal_s': GOAL_S, 'goal_met': bool(est <= GOAL_S and not missing)})
     else:
