@@ -2,6 +2,9 @@
 # The base below is the paper configuration; `presets` are merged on top of it
 # (contact_estimator.training.training_config(preset=...)). A checkpoint stores the fully
 # resolved config (without `presets`) and its hash.
+# Measured on this 2-core machine (1 thread, 10 materials, dense, paper collocation, quiet machine):
+# full paper schedule data-only 80 s, pinn 131 s, pinn_penalty 117 s, ude 121 s (wall);
+# demo preset pinn ~22 s; quick preset a few seconds on the tests' 4-material 2-s data.
 runtime:
   # torch intra-op threads while training (null: leave torch's setting alone). 1 by default:
   # on a busy 2-core machine 2 threads were ~25x slower (OpenMP barriers, measured). Results are
@@ -88,7 +91,7 @@ schedule:
     lr: 1.0e-4
     betas: [0.9, 0.999]
     weight_decay: 1.0e-5
-    clip_norm: 1.0
+    clip_norm: 1.0         # gradient-norm clipping (the other stages clip element-wise)
 collocation:
   # paper: residuals at the training timestamps; dense: at every timestamp of every material
   default: paper
@@ -99,7 +102,7 @@ recovery:                  # UDE c_n recovery: fit of g(v) over this velocity ra
 log_every: 10              # progress-bar refresh / history of residual weights (epochs)
 presets:
   paper: {}
-  demo:                    # ~1 minute on 2 cores (full 10-material dense data, PINN)
+  demo:                    # ~20-25 s on 2 cores (full 10-material dense data, PINN)
     architecture:
       state: {hidden: [128, 128, 64, 32]}
     schedule:

@@ -192,3 +192,22 @@ def test_cli_nan_samples_fail_or_are_dropped_and_counted(small, tmp_path, capsys
     assert dropped['material_1']['NaN/Inf values'] == 1, dropped
     assert model.provenance['condition']['n_train'] + model.provenance['condition']['n_val'] \
         + model.provenance['condition']['n_test'] == len(data.get('material_1').t) - 1
+
+
+def test_minibatch_training_deterministic_and_covers_dense_collocation(small):
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=1, dataset_cfg=dcfg)
+    over = {'schedule': {'stage1': {'epochs': 4, 'batch_size': 100},
+                         'stage2': {'epochs': 3, 'batch_size': 100}, 'stage3': {'max_iter': 3}}}
+    cfg = training_config('quick', overrides=over)
+    a = train_model(ds, 'pinn', cfg, seed=5, collocation='dense', progress=False)
+    b = train_model(ds, 'pinn', cfg, seed=5, collocation='dense', progress=False)
+    t = np.linspace(0, 2, 41)
+    np.testing.assert_array_equal(a.predict('material_3', t).state(), b.predict('material_3', t).state())
+    assert a.history['stage2']['loss'] == b.history['stage2']['loss']
+    assert a.history['n_collocation'] == len(ds.collocation) > len(ds.train)
+    # mini-batches change the optimisation path (so they are really used)
+    full = train_model(ds, 'pinn', training_config('quick', overrides={'schedule': {
+        'stage1': {'epochs': 4}, 'stage2': {'epochs': 3}, 'stage3': {'max_iter': 3}}}),
+        seed=5, collocation='dense', progress=False)
+    assert full.history['stage1']['loss'] != a.history['stage1']['loss']
