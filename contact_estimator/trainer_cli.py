@@ -81,8 +81,20 @@ def parse_overrides(items) -> dict:
     return out
 
 
+def strip_ros_args(argv):
+    """Drop a trailing `--ros-args ...` block (ros2 run may append one; the trainer has no ROS
+    parameters)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if '--ros-args' in argv:
+        i = argv.index('--ros-args')
+        rest = argv[i + 1:]
+        end = rest.index('--') + 1 if '--' in rest else len(rest)
+        argv = argv[:i] + rest[end:]
+    return argv
+
+
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
+    args = build_parser().parse_args(strip_ros_args(argv))
     logging.basicConfig(level=logging.INFO, format='[trainer] %(message)s')
     try:
         return _run(args)

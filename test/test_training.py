@@ -149,6 +149,9 @@ def test_cli_bad_input(tmp_path, real_bags_dir, capsys):
     assert 'KEY=VALUE' in capsys.readouterr().err
     with pytest.raises(SystemExit):
         trainer_main(['--synthetic', '--method', 'nope', '--out', 'x.pt'])
+    from contact_estimator.trainer_cli import strip_ros_args
+    assert strip_ros_args(['--seed', '1', '--ros-args', '-p', 'a:=1', '--', '--out', 'y']) == \
+        ['--seed', '1', '--out', 'y']
     assert not (tmp_path / 'x.pt').exists()
 
 
