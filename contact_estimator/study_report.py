@@ -319,15 +319,30 @@ def verdicts(R: Results) -> List[dict]:
         status = 'partly'
     else:
         status = 'refuted'
-    pen_gain = {d: _mean([_ratio_gain(R, c, data, pen) for c in interp if c[0] == d])
+    def density_gains(variant):
+        return {d: _mean([_ratio_gain(R, c, data, variant) for c in interp if c[0] == d])
                 for d in ('dense', 'sparse')}
+
+    def by_density(variant):
+        g = density_gains(variant)
+        return f'sparse {fmt_pct(100 * g["sparse"])}, dense {fmt_pct(100 * g["dense"])}'
+    others = [var for var in R.variants() if var[0] != 'data' and var != pinn]
+    extra = '; '.join(f'{variant_name(*var)}: {by_density(var)}' for var in others)
+    if status == 'refuted':
+        for var in others:
+            g = density_gains(var)
+            if g['sparse'] > g['dense'] and g['sparse'] > thr:
+                status = 'partly'
+                extra += (f' — holds for {variant_name(*var)}, not for PINN with the paper\'s '
+                          'collocation')
+                break
     out.append({'claim': 'sparse', 'status': status,
                 'measured': f'PINN [paper] δ-MAE gain over data-only (interp conditions): sparse '
-                            f'{fmt_pct(100 * gs)}, dense {fmt_pct(100 * gd)}; PINN+penalty: sparse '
-                            f'{fmt_pct(100 * pen_gain["sparse"])}, dense '
-                            f'{fmt_pct(100 * pen_gain["dense"])}',
-                'rule': f'reproduced if gain(sparse) > gain(dense) and gain(sparse) > {thr:g}; '
-                        'partly if only one holds'})
+                            f'{fmt_pct(100 * gs)}, dense {fmt_pct(100 * gd)}'
+                            + (f'; other models: {extra}' if extra else ''),
+                'rule': f'judged on PINN with the paper\'s collocation: reproduced if gain(sparse) '
+                        f'> gain(dense) and gain(sparse) > {thr:g}; partly if only one holds, or '
+                        'if it holds only for another physics model'})
 
     # 2. penalty cuts violations 58-68 % at a small accuracy cost
     reds, costs, pinn_v, floor_v = [], [], [], []
@@ -397,11 +412,19 @@ def verdicts(R: Results) -> List[dict]:
         status = 'partly'
     else:
         status = 'refuted'
+    dense_g = {var: _mean([_ratio_gain(R, c, data, var) for c in extrap])
+               for var in R.variants() if var[1] == 'dense'}
+    extra = '; '.join(f'{variant_name(*var)} {fmt_pct(100 * g)}' for var, g in dense_g.items())
+    if status == 'reproduced' and any(math.isfinite(g) and g > e_part for g in dense_g.values()):
+        status = 'partly'
+        extra += ' — physics does help extrapolation with dense collocation'
     out.append({'claim': 'extrap', 'status': status,
                 'measured': f'δ-MAE gain over data-only in extrapolation: PINN [paper] {fmt_pct(100 * ge)}, '
-                            f'PINN+penalty [paper] {fmt_pct(100 * gpe)} (interp: PINN {fmt_pct(100 * gi)})',
-                'rule': f'reproduced if the best physics gain ≤ {100 * e_ok:g} %, partly if ≤ '
-                        f'{100 * e_part:g} %, refuted above'})
+                            f'PINN+penalty [paper] {fmt_pct(100 * gpe)} (interp: PINN {fmt_pct(100 * gi)})'
+                            + (f'; with dense collocation: {extra}' if extra else ''),
+                'rule': f'on the paper\'s collocation: reproduced if the best physics gain ≤ '
+                        f'{100 * e_ok:g} %, partly if ≤ {100 * e_part:g} % (or if a dense-collocation '
+                        f'model gains > {100 * e_part:g} %), refuted above'})
 
     # 5. UDE recovers c_n within 1.2-16.3 %
     uc = ude_conditions(R)

@@ -161,12 +161,13 @@ def _synthetic_results(mae, viol, zs_gap, ude_err, seeds=(0, 1, 2)):
                      'kind': 'ablation', 'density': density, 'noise': 0.01, 'scope': scope,
                      'method': method, 'collocation': coll, 'seed': seed, 'material': material,
                      'metric': metric, 'value': value})
-    for (density, scope, method), value in mae.items():
-        coll = 'none' if method == 'data' else 'paper'
+    for key, value in mae.items():
+        density, scope, method = key[:3]
+        coll = key[3] if len(key) > 3 else ('none' if method == 'data' else 'paper')
         for i, seed in enumerate(seeds):
             jitter = 1 + 0.01 * (i - 1)
             rec(density, scope, method, coll, 'mae_delta', value * jitter, seed)
-            rec(density, scope, method, coll, 'violation_rate', viol[method] * jitter, seed)
+            rec(density, scope, method, coll, 'violation_rate', viol.get(method, 0.01) * jitter, seed)
             rec(density, scope, method, coll, 'violation_rate_truth', 0.002, seed)
             rec(density, scope, method, coll, 'zs_gap_nmae_delta', zs_gap, seed)
     for seed in seeds:
@@ -211,3 +212,22 @@ def test_verdicts_follow_the_measured_numbers():
                              zs_gap=0.1, ude_err={'train': 0.1, 'zero_shot': 0.4})
     got = {v['claim']: v['status'] for v in verdicts(Results(res))}
     assert got['penalty'] == 'partly' and got['zero_shot'] == 'partly' and got['ude'] == 'partly'
+
+
+def test_dense_collocation_evidence_turns_a_refutation_into_partly():
+    from contact_estimator.study_report import Results, verdicts
+    mae = _grid({('dense', 'interp'): {'data': 1.0, 'pinn': 0.5, 'pinn_penalty': 0.5},
+                 ('sparse', 'interp'): {'data': 2.0, 'pinn': 2.2, 'pinn_penalty': 2.2},
+                 ('dense', 'extrap'): {'data': 3.0, 'pinn': 3.0, 'pinn_penalty': 3.0},
+                 ('sparse', 'extrap'): {'data': 4.0, 'pinn': 4.0, 'pinn_penalty': 4.0}})
+    base = {v['claim']: v['status'] for v in verdicts(Results(_synthetic_results(
+        mae, {'pinn': 0.02, 'pinn_penalty': 0.007}, 0.0, {'train': 0.05, 'zero_shot': 0.05})))}
+    assert base['sparse'] == 'refuted' and base['extrap'] == 'reproduced'
+    # PINN with dense collocation: large gain when sparse (and in extrapolation)
+    mae.update({('dense', 'interp', 'pinn', 'dense'): 0.9, ('sparse', 'interp', 'pinn', 'dense'): 0.2,
+                ('dense', 'extrap', 'pinn', 'dense'): 1.5, ('sparse', 'extrap', 'pinn', 'dense'): 2.0})
+    items = verdicts(Results(_synthetic_results(mae, {'pinn': 0.02, 'pinn_penalty': 0.007}, 0.0,
+                                                {'train': 0.05, 'zero_shot': 0.05})))
+    got = {v['claim']: v for v in items}
+    assert got['sparse']['status'] == 'partly' and 'PINN [dense]' in got['sparse']['measured']
+    assert got['extrap']['status'] == 'partly'
