@@ -466,6 +466,24 @@ def verdicts(R: Results) -> List[dict]:
     return out
 
 
+def diagnostics(R: Results, threshold: float = 0.5) -> str:
+    """Cells whose models barely fit: regular nMAE δ above `threshold` (1.0 = the error of
+    predicting the material's mean δ for every sample, roughly)."""
+    rows = []
+    for cond in R.conditions:
+        for var in R.variants(('data', 'pinn', 'pinn_penalty', 'ude')):
+            m, s, n = R.ms(cond, *var, 'nmae_delta')
+            if n and math.isfinite(m) and m > threshold:
+                rows.append([cond_name(cond), variant_name(*var), fmt(m, s, n)])
+    if not rows:
+        return (f'Every model fits its training materials (test nMAE δ ≤ {threshold:g} in every '
+                'cell).')
+    return (f'These cells have a test nMAE δ above {threshold:g} (1 ≈ the error of predicting each '
+            'material\'s mean δ): their models did not fit the data, and the verdicts that use them '
+            'reflect that, not the physics.\n\n'
+            + md_table(['condition', 'model', 'nMAE δ (regular)'], rows))
+
+
 def verdict_section(R: Results) -> str:
     lines = []
     for i, item in enumerate(verdicts(R), 1):
@@ -523,6 +541,10 @@ def build_report(results: dict, figures: Sequence = ()) -> str:
         '## Verdict',
         '',
         verdict_section(R),
+        '',
+        '### Fit diagnostics',
+        '',
+        diagnostics(R),
         '',
         f'## {TABLE_TITLES["table1"]}',
         '',
