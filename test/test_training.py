@@ -39,17 +39,27 @@ def nmae(model, ds, samples):
 
 
 def test_pinn_beats_data_only_on_sparse_data(small):
+    """Sparse data (~15 samples per material), dense collocation, quick preset with 600 L-BFGS
+    iterations, seeds 0-2 (same seed -> same noise, split and initialisation for both models).
+
+    Measured (torch 2.13 CPU), test nMAE of (delta, v) PINN / data-only: 0.16, 0.75, 0.82 (seeds
+    0, 1, 2; 0.70 for seed 3). With the plain quick preset (200 L-BFGS iterations) the PINN is not
+    better on every seed (1.19 for seed 1): the physics needs the longer final optimisation.
+    """
     data, dcfg = small
-    ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
-    cfg = training_config('quick')
-    data_model = train_model(ds, 'data', cfg, seed=0, collocation='dense', progress=False)
-    pinn = train_model(ds, 'pinn', cfg, seed=0, collocation='dense', progress=False)
-    err_data = nmae(data_model, ds, ds.test)
-    err_pinn = nmae(pinn, ds, ds.test)
-    print('sparse test nMAE data', err_data, 'pinn', err_pinn)
-    # delta and v: the channels the physics (R1, R2) pins down
-    # measured (seed 0, torch 2.13 CPU): data [0.107 0.160 0.128], pinn [0.017 0.055 0.050]
-    assert err_pinn[:2].mean() < 0.7 * err_data[:2].mean(), (err_pinn, err_data)
+    cfg = training_config('quick', overrides={'schedule': {'stage3': {'max_iter': 600}}})
+    ratios = []
+    for seed in (0, 1, 2):
+        ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=seed, dataset_cfg=dcfg)
+        data_model = train_model(ds, 'data', cfg, seed=seed, collocation='dense', progress=False)
+        pinn = train_model(ds, 'pinn', cfg, seed=seed, collocation='dense', progress=False)
+        err_data = nmae(data_model, ds, ds.test)
+        err_pinn = nmae(pinn, ds, ds.test)
+        ratios.append(err_pinn[:2].mean() / err_data[:2].mean())
+        print(f'seed {seed}: sparse test nMAE data {err_data} pinn {err_pinn} ratio {ratios[-1]:.3f}')
+        # delta and v: the channels the physics (R1, R2) pins down; better on every seed
+        assert ratios[-1] < 0.95, (seed, err_pinn, err_data)
+    assert np.mean(ratios) < 0.8, ratios
     h = pinn.history
     assert set(h['residual_weights']) == {'r1', 'r2', 'r3'}
     assert h['residual_weights']['r1'] == pytest.approx(1.0, rel=1e-3)
