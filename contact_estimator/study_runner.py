@@ -548,6 +548,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--report-only', action='store_true',
                    help='do not train: rewrite report.md and figures from results.json')
     p.add_argument('--no-figures', action='store_true', help='skip the PNG figures')
+    p.add_argument('--training-preset', default=None, metavar='PRESET',
+                   help='override the training preset of the config (a preset of config/training.yaml, '
+                        'e.g. demo for a reduced schedule; labelled in the report)')
     p.add_argument('--label', default=None,
                    help='a line shown at the top of report.md (e.g. what subset this run is)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
@@ -564,6 +567,8 @@ def main(argv: Optional[List[str]] = None) -> int:
             cfg['grid']['collocation'] = list(args.collocation)
             if cfg.get('ude'):
                 cfg['ude']['collocation'] = list(args.collocation)
+        if args.training_preset is not None:
+            cfg.setdefault('training', {})['preset'] = args.training_preset
         if args.label:
             cfg['label'] = args.label
         out_dir = Path(args.out)
