@@ -61,12 +61,13 @@ def _figure_cells(R: Results, out_dir: Path):
     coll = fcfg.get('collocation', 'paper')
     found = {}
     for method in ('data', 'pinn', 'pinn_penalty'):
-        c = {'density': cond.get('density'), 'noise': float(cond.get('noise', 0)),
-             'scope': cond.get('scope'), 'method': method,
-             'collocation': 'none' if method == 'data' else coll, 'seed': seed}
-        path = out_dir / 'cells' / f'{cell_id(c)}.npz'
-        if path.exists():
-            found[method] = (c, np.load(path))
+        for c_opt in (['none'] if method == 'data' else [coll] + [x for x in ('paper', 'dense')
+                                                                 if x != coll]):
+            c = {'density': cond.get('density'), 'noise': float(cond.get('noise', 0)),
+                 'scope': cond.get('scope'), 'method': method, 'collocation': c_opt, 'seed': seed}
+            path = out_dir / 'cells' / f'{cell_id(c)}.npz'
+            if path.exists():
+                found[(method, c_opt)] = (c, np.load(path))
     return found, cond, seed, coll
 
 
@@ -89,9 +90,9 @@ def fig_zero_shot(R: Results, out_dir: Path, dpi: int) -> List[Path]:
             ax.plot(t, truth[:, ch], color='black', lw=2.0, label='ground truth')
             ax.scatter(st, sy[:, ch], s=4, color='orange', alpha=0.6, label='test samples (noisy)',
                        zorder=1)
-            for method, (c, arr) in found.items():
+            for (method, c_opt), (c, arr) in found.items():
                 ax.plot(arr['t'], arr['zs_pred'][k][:, ch], color=COLORS[method], lw=1.2,
-                        label=variant_name(method, c['collocation']))
+                        ls='--' if c_opt == 'dense' else '-', label=variant_name(method, c_opt))
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=7, ncol=3)
