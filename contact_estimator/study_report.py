@@ -370,7 +370,12 @@ def verdicts(R: Results) -> List[dict]:
                             f'{len(reds)} conditions: {fmt_pct(red)} (paper '
                             f'{_band(_paper(R.cfg, "penalty_violation_reduction_pct"))} %); δ-MAE '
                             f'cost {fmt_pct(cost)}; PINN violation rate {fmt_pct(100 * _mean(pinn_v), digits=2)}'
-                            f' vs ground-truth floor {fmt_pct(100 * _mean(floor_v), digits=2)}',
+                            f' vs ground-truth floor {fmt_pct(100 * _mean(floor_v), digits=2)}'
+                            + ('; note: the PINN\'s violations are at most 1.5 × the '
+                               'ground-truth floor, so there is little for the penalty to cut and the '
+                               'reduction is dominated by a handful of test samples'
+                               if math.isfinite(_mean(pinn_v)) and _mean(pinn_v) <= 1.5 * _mean(floor_v)
+                               else ''),
                 'rule': f'reproduced if reduction ≥ {r_ok:g} % and cost ≤ {max_cost:g} %; partly if '
                         f'reduction ≥ {r_part:g} %'})
 
