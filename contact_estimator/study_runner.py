@@ -557,8 +557,26 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt(f'signal {signum}')
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     args = build_parser().parse_args(argv)
+    import signal
+    import threading
+    if threading.current_thread() is not threading.main_thread():
+        return _main(args)
+    # SIGTERM stops the study cleanly: the pool is terminated, finished cells stay in
+    # results.json, a rerun resumes.
+    previous = signal.signal(signal.SIGTERM, _interrupt)
+    try:
+        return _main(args)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _main(args) -> int:
     try:
         cfg = load_study_config(args.config, quick=args.quick)
         if args.seeds is not None:
