@@ -476,14 +476,17 @@ def diagnostics(R: Results, threshold: float = 0.5) -> str:
     predicting the material's mean δ for every sample, roughly)."""
     rows = []
     for cond in R.conditions:
+        if cond[2] != 'interp':       # extrapolation errors are Table 6's subject, not a fit failure
+            continue
         for var in R.variants(('data', 'pinn', 'pinn_penalty', 'ude')):
             m, s, n = R.ms(cond, *var, 'nmae_delta')
             if n and math.isfinite(m) and m > threshold:
                 rows.append([cond_name(cond), variant_name(*var), fmt(m, s, n)])
     if not rows:
-        return (f'Every model fits its training materials (test nMAE δ ≤ {threshold:g} in every '
-                'cell).')
-    return (f'These cells have a test nMAE δ above {threshold:g} (1 ≈ the error of predicting each '
+        return (f'Every model fits its training materials (interpolation test nMAE δ ≤ '
+                f'{threshold:g} in every cell).')
+    return (f'These interpolation cells have a test nMAE δ above {threshold:g} (1 ≈ the error of '
+            'predicting each '
             'material\'s mean δ): their models did not fit the data, and the verdicts that use them '
             'reflect that, not the physics.\n\n'
             + md_table(['condition', 'model', 'nMAE δ (regular)'], rows))
