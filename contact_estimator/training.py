@@ -249,7 +249,7 @@ class _Objective:
 
 
 def _floats(d):
-    return {k: float(v) for k, v in d.items()}
+    return {k: float(v.detach()) if torch.is_tensor(v) else float(v) for k, v in d.items()}
 
 
 def _bar(total, desc, progress):
@@ -390,7 +390,7 @@ def _lbfgs_stage(obj: _Objective, st: dict, physics: bool, penalty: bool, progre
             return loss
         loss.backward()
         evals['n'] += 1
-        evals['last'] = float(loss)
+        evals['last'] = float(loss.detach())
         if evals['n'] % 5 == 0:
             bar.set_postfix({'loss': f'{evals["last"]:.4g}'}, refresh=False)
         bar.update(1)
@@ -469,7 +469,7 @@ def _ude_g_stage(obj: _Objective, st: dict, progress: bool, log_every: int) -> d
             opt.step()
             hist['loss'].append(float(loss.detach()))
             if epoch % log_every == 0:
-                bar.set_postfix({'r2': f'{float(loss):.3g}'}, refresh=False)
+                bar.set_postfix({'r2': f'{float(loss.detach()):.3g}'}, refresh=False)
             bar.update(1)
     finally:
         bar.close()
@@ -480,7 +480,7 @@ def _ude_g_stage(obj: _Objective, st: dict, progress: bool, log_every: int) -> d
     with torch.no_grad():
         coeff = net.g.coefficient(e_all)
     hist['coefficients'] = coeff.tolist()
-    hist['s'] = float(torch.exp(net.g.log_s))
+    hist['s'] = float(torch.exp(net.g.log_s.detach()))
     return hist
 
 
