@@ -2,15 +2,17 @@
 # The base below is the paper configuration; `presets` are merged on top of it
 # (contact_estimator.training.training_config(preset=...)). A checkpoint stores the fully
 # resolved config (without `presets`) and its hash.
-# Measured on this 2-core machine (1 thread, 10 materials, dense, paper collocation, quiet machine):
-# full paper schedule data-only 80 s, pinn 131 s, pinn_penalty 117 s, ude 121 s (wall);
-# demo preset pinn ~22 s; quick preset a few seconds on the tests' 4-material 2-s data.
+# Wall time per model on this 2-core machine: see docs/bench/ (`make bench`) and the README.
 runtime:
   # torch intra-op threads while training (null: leave torch's setting alone). 1 by default:
   # on a busy 2-core machine 2 threads were ~25x slower (OpenMP barriers, measured). Results are
   # deterministic for a given seed *and* thread count (CPU matmul blocking depends on threads).
   threads: 1
   deterministic: true
+  # evaluate each (material, stamp) point of a physics batch once (t +/- dt of one row is t of
+  # another on the 10 ms grid): the same objective with 2.1x (paper collocation) to 3.5x (dense
+  # collocation) fewer net evaluations on full batches (training._StencilPlan)
+  stencil_dedup: true
 architecture:
   embedding:
     # input: (log k, log sigma0, log mu, log v_s) standardised with the training materials' stats
@@ -72,6 +74,12 @@ schedule:
     # mini-batches of the training rows per epoch (null: full batch). Full batch at lr 1e-4 gives
     # only 1300 Adam steps and underfits (measured val nMSE 0.131 vs 0.029 with 256, data, dense)
     batch_size: 256
+    # at least this many steps per epoch: sparse data (154-252 rows) would otherwise get one step
+    # per epoch; measured (sparse, sigma 0.01, interp, seed 0): PINN test nMAE(delta) 0.69 -> 0.033
+    # with 8 (stage 2 drifted off the data with 800 full-batch steps), data-only 0.072 -> 0.086
+    min_batches: 8
+    # random: rows drawn independently (blocks in stage 1 cost 25-45 % accuracy, measured)
+    batching: random
   stage2:                  # physics (data-only models: same stage without physics terms)
     epochs: 800
     lr: 5.0e-5
@@ -79,6 +87,13 @@ schedule:
     weight_decay: 5.0e-5
     clip_value: 0.3
     batch_size: 256
+    min_batches: 8
+    # blocks: batches of whole blocks of `block_length` consecutive stamps, so a batch's t +/- dt
+    # stencil points are mostly its own rows and each point is evaluated once (training._Batches,
+    # _StencilPlan). Measured, PINN dense data seed 0: dense collocation 154 s -> 94 s per model,
+    # val nMSE 0.0302 -> 0.0329, test nMAE(v) 0.046 -> 0.049. `random` is the alternative.
+    batching: blocks
+    block_length: 8
   stage3:                  # L-BFGS on the stage-2 objective (residual weights frozen)
     max_iter: 300
     tolerance_grad: 1.0e-6

@@ -10,8 +10,10 @@ then a g-only stage on R2). Schedule (config/training.yaml `schedule`):
   stage 2  physics terms added (data-only models: the same stage without them);
   stage 3  L-BFGS (strong-Wolfe) on the stage-2 objective with the residual weights frozen;
   ude_g    UDE only: state net, embedding and scaling net frozen, only g_theta trained on R2.
-Adam stages run full batch, or in mini-batches of schedule.stage{1,2}.batch_size (the training rows
-permuted per epoch; dense collocation rows split into as many chunks); L-BFGS is always full batch.
+Adam stages run full batch, or in mini-batches of schedule.stage{1,2}.batch_size (at least
+min_batches per epoch), drawn at random or as blocks of consecutive stamps (`batching`, see
+_Batches); L-BFGS is always full batch. Physics batches evaluate the net once per distinct
+(material, stamp) point (_StencilPlan, runtime.stencil_dedup).
 
 Determinism: torch.manual_seed(seed) + torch.use_deterministic_algorithms(True) during training;
 bit-identical results need the same seed, the same torch build and the same thread count
@@ -88,14 +90,28 @@ def _torch_runtime(cfg: dict, seed: int):
 
 
 # ---------------------------------------------------------------------------------- data on tensors
+TIME_QUANTUM = 1e-5        # s: sample stamps on this grid are identified by an integer tick
+
+
+def time_ticks(t, quantum: float = TIME_QUANTUM) -> Optional[torch.Tensor]:
+    """Integer ticks round(t / quantum) (int64) when every stamp lies on the quantum grid (within
+    1e-3 quantum, computed in float64), else None."""
+    t64 = np.asarray(t, dtype=np.float64) / quantum
+    ticks = np.rint(t64)
+    if len(t64) and np.max(np.abs(t64 - ticks)) > 1e-3:
+        return None
+    return torch.as_tensor(ticks.astype(np.int64))
+
+
 class _Rows:
-    """Samples as float32 tensors."""
+    """Samples as float32 tensors (+ integer time ticks when the stamps are on the tick grid)."""
 
     def __init__(self, s: Samples):
         self.mi = torch.as_tensor(np.asarray(s.material_index), dtype=torch.long)
         self.t = torch.as_tensor(np.asarray(s.t), dtype=torch.float32)
         self.y = torch.as_tensor(np.asarray(s.y), dtype=torch.float32)
         self.f_ext = torch.as_tensor(np.asarray(s.f_ext), dtype=torch.float32)
+        self.tick = time_ticks(s.t)
 
     def __len__(self):
         return len(self.t)
@@ -103,7 +119,51 @@ class _Rows:
     def take(self, idx) -> '_Rows':
         out = _Rows.__new__(_Rows)
         out.mi, out.t, out.y, out.f_ext = self.mi[idx], self.t[idx], self.y[idx], self.f_ext[idx]
+        out.tick = None if self.tick is None else self.tick[idx]
         return out
+
+
+class _StencilPlan:
+    """Where the net must be evaluated for one physics batch, each point once.
+
+    The residuals need the state at t - dt, t, t + dt of every collocation row, and the data loss at
+    every training row. On a regular time grid with dt equal to (a multiple of) the sample spacing,
+    t +/- dt of one row is t of another, and training rows are collocation rows (dense collocation),
+    so most of these 3 N_coll (+ N_train) points coincide: the plan keeps the unique
+    (material, tick) points and the index of each requested point into them. Same objective, up to
+    float32 rounding of the evaluation times (evaluated at tick * quantum). `None` from `build` when
+    the stamps are not on the tick grid or dt is not a whole number of ticks: the caller then
+    evaluates all 3 N_coll (+ N_train) points.
+    """
+
+    def __init__(self, mi, t, index, n_coll):
+        self.mi, self.t, self.index, self.n_coll = mi, t, index, n_coll
+
+    @classmethod
+    def build(cls, coll: '_Rows', train: Optional['_Rows'], dt: float,
+              quantum: float = TIME_QUANTUM) -> Optional['_StencilPlan']:
+        dtick = dt / quantum
+        if coll.tick is None or (train is not None and train.tick is None) \
+                or abs(dtick - round(dtick)) > 1e-6:
+            return None
+        dtick = int(round(dtick))
+        ticks = [coll.tick - dtick, coll.tick, coll.tick + dtick]
+        mis = [coll.mi] * 3
+        if train is not None:
+            ticks.append(train.tick)
+            mis.append(train.mi)
+        tick, mi = torch.cat(ticks), torch.cat(mis)
+        lo = int(tick.min())
+        span = int(tick.max()) - lo + 1
+        keys = mi * span + (tick - lo)
+        uniq, inverse = torch.unique(keys, sorted=True, return_inverse=True)
+        u_mi = uniq // span
+        u_t = ((uniq % span + lo).double() * quantum).float()
+        return cls(u_mi, u_t, inverse, len(coll))
+
+    @property
+    def n_points(self) -> int:
+        return len(self.t)
 
 
 def _mass(cfg: dict) -> float:
@@ -170,11 +230,25 @@ class _Objective:
                         lambda_friction=float(pen.get('lambda_friction', 1.5)),
                         lambda_neg=float(pen.get('lambda_neg', 0.02)))
         self.phys_weight = float(loss.get('physics', {}).get('weight', 1.0))
+        # evaluate each (material, time) point of a physics batch once (see _StencilPlan)
+        self.dedup = bool(cfg.get('runtime', {}).get('stencil_dedup', True))
+        self._full_plan = None
         ad = loss.get('physics', {}).get('adaptive', {})
         bounds = AdaptiveResidualWeights().bounds
         bounds.update({k: tuple(float(x) for x in v) for k, v in (ad.get('bounds') or {}).items()})
         self.weights = AdaptiveResidualWeights(beta=float(ad.get('beta', 0.95)),
                                                eps=float(ad.get('eps', 1e-8)), bounds=bounds)
+
+    def plan(self, tr: _Rows, c: _Rows, full: bool) -> Optional[_StencilPlan]:
+        """The stencil plan of a physics batch (cached for the full batch); None: no dedup."""
+        if not self.dedup:
+            return None
+        if full:
+            if self._full_plan is None:
+                self._full_plan = [_StencilPlan.build(c, None if self.p.coll_is_train else tr,
+                                                      self.p.dt)]
+            return self._full_plan[0]
+        return _StencilPlan.build(c, None if self.p.coll_is_train else tr, self.p.dt)
 
     def contrastive(self, e_all):
         e = e_all[self.p.train_mats]
@@ -185,6 +259,8 @@ class _Objective:
         return torch.relu(self.con_margin - d[iu[0], iu[1]]).pow(2).mean()
 
     def data_loss(self, pred, rows: _Rows):
+        if len(rows) == 0:                 # a collocation-only batch (dense collocation, blocks)
+            return pred.sum() * 0.0
         return (((pred - rows.y) / self.p.loss_scale[rows.mi]) ** 2).mean()
 
     def terms(self, physics: bool, penalty: bool, update_weights: bool = False,
@@ -200,16 +276,21 @@ class _Objective:
             out['total'] = out['data'] + self.con_weight * out['contrastive']
             return out
         n = len(c)
-        mi3 = c.mi.repeat(3)
-        t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
-        parts = [t3]
-        if not p.coll_is_train:
-            parts.append(tr.t)
-            mi_all = torch.cat([mi3, tr.mi])
+        plan = self.plan(tr, c, full=batch is None)
+        if plan is not None:
+            y_unique = net.forward_rows(e_all[plan.mi], scale_all[plan.mi], plan.t)
+            y_all = y_unique[plan.index]
         else:
-            mi_all = mi3
-        t_all = torch.cat(parts)
-        y_all = net.forward_rows(e_all[mi_all], scale_all[mi_all], t_all)
+            mi3 = c.mi.repeat(3)
+            t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
+            parts = [t3]
+            if not p.coll_is_train:
+                parts.append(tr.t)
+                mi_all = torch.cat([mi3, tr.mi])
+            else:
+                mi_all = mi3
+            t_all = torch.cat(parts)
+            y_all = net.forward_rows(e_all[mi_all], scale_all[mi_all], t_all)
         s_minus, s_0, s_plus = y_all[:n], y_all[n:2 * n], y_all[2 * n:3 * n]
         pred_train = s_0 if p.coll_is_train else y_all[3 * n:]
         out['data'] = self.data_loss(pred_train, tr)
@@ -262,23 +343,95 @@ def _trainable(net):
     return [p for p in net.parameters() if p.requires_grad]
 
 
-class _Batches:
-    """Mini-batches of one epoch: a permutation of the training rows in chunks of batch_size and,
-    for dense collocation, the collocation rows split into as many chunks (each epoch covers all
-    rows once). batch_size null/0 or >= N: one full batch. Deterministic by seed."""
+def _adamw(params, st: dict) -> torch.optim.AdamW:
+    """AdamW of a stage config; the fused CPU kernel (one pass over all parameters: 0.29 ms vs
+    0.93 ms per step for the paper net, measured) unless `fused: false`."""
+    kw = dict(lr=float(st['lr']), betas=tuple(st.get('betas', (0.9, 0.999))),
+              weight_decay=float(st.get('weight_decay', 0.0)))
+    if st.get('fused', True):
+        try:
+            return torch.optim.AdamW(params, fused=True, **kw)
+        except (RuntimeError, TypeError):       # a torch build without the fused CPU kernel
+            pass
+    return torch.optim.AdamW(params, **kw)
 
-    def __init__(self, prob: '_Problem', batch_size, seed: int):
+
+class _Batches:
+    """Mini-batches of one epoch (each epoch covers every row once). Deterministic by seed.
+
+    n = max(ceil(N_train / batch_size), min_batches) batches per epoch; batch_size null/0: one full
+    batch (min_batches ignored).
+    mode 'random': a permutation of the training rows in n chunks and, for dense collocation, the
+      collocation rows permuted in as many chunks.
+    mode 'blocks': the rows (sorted by material and time) cut into blocks of `block_length`
+      consecutive rows; a permutation of the blocks in n chunks. With dense collocation the blocks
+      are cut from the collocation rows and each batch's training rows are those at its collocation
+      points. A block's neighbouring stamps are mostly in the block, so the stencil plan evaluates
+      about (L + 2) / L points per row instead of 3 (the same rows per epoch, fewer net evaluations).
+    """
+
+    def __init__(self, prob: '_Problem', batch_size, seed: int, min_batches: int = 1,
+                 mode: str = 'random', block_length: int = 8):
+        if mode not in ('random', 'blocks'):
+            raise ValueError(f"batching mode must be 'random' or 'blocks', got {mode!r}")
         self.p = prob
         n = len(prob.train)
-        self.full = not batch_size or int(batch_size) >= n
-        self.n = 1 if self.full else int(math.ceil(n / int(batch_size)))
+        n_batches = 1 if not batch_size else min(max(int(math.ceil(n / int(batch_size))),
+                                                     int(min_batches or 1)), n)
+        self.full = n_batches <= 1
+        self.n = 1 if self.full else n_batches
         self.gen = torch.Generator().manual_seed(int(seed) + 1_000_003)
+        self.mode = mode
+        self.block_length = max(1, int(block_length))
+        self._coll_of_train = None
+        if mode == 'blocks' and not prob.coll_is_train:
+            self._coll_of_train = self._locate(prob.train, prob.coll)
+            if self._coll_of_train is None:
+                self.mode = 'random'        # training rows not among the collocation points
+
+    @staticmethod
+    def _locate(train: '_Rows', coll: '_Rows'):
+        """Index of each training row among the collocation rows (same material and tick)."""
+        if train.tick is None or coll.tick is None:
+            return None
+        span = int(max(int(train.tick.max()), int(coll.tick.max()))) + 1
+        ck = coll.mi * span + coll.tick
+        order = torch.argsort(ck)
+        tk = train.mi * span + train.tick
+        pos = torch.searchsorted(ck[order], tk).clamp(max=len(ck) - 1)
+        idx = order[pos]
+        if not torch.equal(ck[idx], tk):
+            return None
+        return idx
+
+    def _block_chunks(self, rows: '_Rows'):
+        """Row indices of n batches of whole blocks (rows sorted by material, time)."""
+        order = torch.argsort(rows.mi.double() * 1e6 + rows.t.double(), stable=True)
+        blocks = order.split(self.block_length)
+        perm = torch.randperm(len(blocks), generator=self.gen)
+        per = int(math.ceil(len(blocks) / self.n))
+        return [torch.cat([blocks[j] for j in perm[i:i + per].tolist()])
+                for i in range(0, len(blocks), per)]
 
     def epoch(self):
         if self.full:
             yield None
             return
         p = self.p
+        if self.mode == 'blocks':
+            if p.coll_is_train:
+                for idx in self._block_chunks(p.train):
+                    rows = p.train.take(idx)
+                    yield rows, rows
+                return
+            member = torch.full((len(p.coll),), -1, dtype=torch.long)
+            chunks = self._block_chunks(p.coll)
+            for b, cidx in enumerate(chunks):
+                member[cidx] = b
+            train_batch = member[self._coll_of_train]
+            for b, cidx in enumerate(chunks):
+                yield p.train.take(torch.nonzero(train_batch == b).flatten()), p.coll.take(cidx)
+            return
         tr_chunks = torch.randperm(len(p.train), generator=self.gen).chunk(self.n)
         if p.coll_is_train:
             for idx in tr_chunks:
@@ -299,18 +452,19 @@ def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bo
             'weights_trace': [], 'stopped_early': False}
     if epochs <= 0 or not params:
         return hist
-    opt = torch.optim.AdamW(params, lr=float(st['lr']), betas=tuple(st.get('betas', (0.9, 0.999))),
-                            weight_decay=float(st.get('weight_decay', 0.0)))
+    opt = _adamw(params, st)
     clip = st.get('clip_value')
     patience = int(st.get('patience', 0) or 0)
-    batches = _Batches(obj.p, st.get('batch_size'), seed)
+    batches = _Batches(obj.p, st.get('batch_size'), seed, min_batches=st.get('min_batches', 1),
+                       mode=st.get('batching', 'random'), block_length=st.get('block_length', 8))
     best, best_state, best_epoch, bad = math.inf, None, -1, 0
     t0 = time.perf_counter()
     bar = _bar(epochs, name, progress)
     try:
         for epoch in range(epochs):
-            sums = {}
+            sums, n_steps = {}, 0
             for batch in batches.epoch():
+                n_steps += 1
                 opt.zero_grad(set_to_none=True)
                 terms = obj.terms(physics, penalty, update_weights=physics, batch=batch)
                 loss = terms['total']
@@ -322,7 +476,8 @@ def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bo
                     nn.utils.clip_grad_value_(params, float(clip))
                 opt.step()
                 for key, value in terms.items():
-                    sums[key] = sums.get(key, 0.0) + float(value.detach()) / batches.n
+                    sums[key] = sums.get(key, 0.0) + float(value.detach())
+            sums = {key: value / n_steps for key, value in sums.items()}
             terms = sums
             hist['loss'].append(sums['total'])
             for key, value in sums.items():
@@ -454,8 +609,7 @@ def _ude_g_stage(obj: _Objective, st: dict, progress: bool, log_every: int) -> d
         e_rows = e_all[c.mi]
         v = s_0[:, 1]
     params = list(net.g.parameters())
-    opt = torch.optim.AdamW(params, lr=float(st['lr']), betas=tuple(st.get('betas', (0.9, 0.999))),
-                            weight_decay=float(st.get('weight_decay', 0.0)))
+    opt = _adamw(params, st)
     clip_norm = st.get('clip_norm')
     t0 = time.perf_counter()
     bar = _bar(epochs, 'ude g_theta', progress)
