@@ -233,6 +233,7 @@ class _Objective:
         # evaluate each (material, time) point of a physics batch once (see _StencilPlan)
         self.dedup = bool(cfg.get('runtime', {}).get('stencil_dedup', True))
         self._full_plan = None
+        self.n_evals = 0               # state-net evaluations (rows through the net), for benchmarks
         ad = loss.get('physics', {}).get('adaptive', {})
         bounds = AdaptiveResidualWeights().bounds
         bounds.update({k: tuple(float(x) for x in v) for k, v in (ad.get('bounds') or {}).items()})
@@ -272,6 +273,7 @@ class _Objective:
         tr, c = (p.train, p.coll) if batch is None else batch
         if not physics:
             pred = net.forward_rows(e_all[tr.mi], scale_all[tr.mi], tr.t)
+            self.n_evals += len(tr)
             out['data'] = self.data_loss(pred, tr)
             out['total'] = out['data'] + self.con_weight * out['contrastive']
             return out
@@ -280,6 +282,7 @@ class _Objective:
         if plan is not None:
             y_unique = net.forward_rows(e_all[plan.mi], scale_all[plan.mi], plan.t)
             y_all = y_unique[plan.index]
+            self.n_evals += plan.n_points
         else:
             mi3 = c.mi.repeat(3)
             t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
@@ -291,6 +294,7 @@ class _Objective:
                 mi_all = mi3
             t_all = torch.cat(parts)
             y_all = net.forward_rows(e_all[mi_all], scale_all[mi_all], t_all)
+            self.n_evals += len(t_all)
         s_minus, s_0, s_plus = y_all[:n], y_all[n:2 * n], y_all[2 * n:3 * n]
         pred_train = s_0 if p.coll_is_train else y_all[3 * n:]
         out['data'] = self.data_loss(pred_train, tr)
@@ -458,6 +462,7 @@ def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bo
     batches = _Batches(obj.p, st.get('batch_size'), seed, min_batches=st.get('min_batches', 1),
                        mode=st.get('batching', 'random'), block_length=st.get('block_length', 8))
     best, best_state, best_epoch, bad = math.inf, None, -1, 0
+    evals0 = obj.n_evals
     t0 = time.perf_counter()
     bar = _bar(epochs, name, progress)
     try:
@@ -510,6 +515,7 @@ def _adam_stage(obj: _Objective, st: dict, name: str, physics: bool, penalty: bo
         net.load_state_dict(best_state)
         hist['best_epoch'], hist['best_val'] = best_epoch, best
     hist['seconds'] = time.perf_counter() - t0
+    hist['net_evaluations'] = obj.n_evals - evals0
     hist['final'] = _floats({k: v for k, v in obj.terms(physics, penalty).items()}) if params else {}
     if physics:
         hist['weights'] = obj.weights.weights()
@@ -554,6 +560,7 @@ def _lbfgs_stage(obj: _Objective, st: dict, physics: bool, penalty: bool, progre
     t0 = time.perf_counter()
     with torch.no_grad():
         before = float(obj.terms(physics, penalty)['total'])
+    evals0 = obj.n_evals
     try:
         opt.step(closure)
     finally:
@@ -578,7 +585,8 @@ def _lbfgs_stage(obj: _Objective, st: dict, physics: bool, penalty: bool, progre
         reason = f'loss/step change below tolerance_change {tol_change:g}'
     hist.update(stop_reason=reason, n_iter=n_iter, func_evals=func_evals, loss_before=before,
                 loss_after=after_terms['total'], final=after_terms, grad_max=grad_max,
-                nonfinite_evals=evals['nonfinite'], seconds=time.perf_counter() - t0)
+                nonfinite_evals=evals['nonfinite'], seconds=time.perf_counter() - t0,
+                net_evaluations=obj.n_evals - evals0)
     log.info('L-BFGS stopped: %s (%d iterations, %d evaluations, loss %.4g -> %.4g)',
              reason, n_iter, func_evals, before, after_terms['total'])
     return hist

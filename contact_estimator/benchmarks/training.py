@@ -63,6 +63,26 @@ def _latency_us(fn, n):
             'cpu_mean_us': round(cpu * 1e6, 2)}
 
 
+def _bare_row_us(cfg: dict, rows: int = 512, reps: int = 40) -> float:
+    """Microseconds per row of one forward + backward of the state net alone (1 thread)."""
+    from ..networks import ContactNet
+    old = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        full = ContactNet(cfg['architecture'])
+        net = full.state
+        e, phi = torch.randn(rows, full.embedding.dim), torch.randn(rows, full.time.dim)
+        for _ in range(3):
+            net(e, phi).pow(2).sum().backward()
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            net.zero_grad(set_to_none=True)
+            net(e, phi).pow(2).sum().backward()
+        return (time.perf_counter() - t0) / reps / rows * 1e6
+    finally:
+        torch.set_num_threads(old)
+
+
 def run(quick: bool = False) -> dict:
     ds = _data(quick)
     cfg = training_config('quick' if quick else 'paper')
@@ -83,6 +103,8 @@ def run(quick: bool = False) -> dict:
                'stage2_epochs': h['stage2'].get('epochs_run'),
                'lbfgs_iters': h['stage3'].get('n_iter'), 'lbfgs_evals': h['stage3'].get('func_evals'),
                'lbfgs_stop': h['stage3'].get('stop_reason'),
+               'net_evaluations': sum(int(h[k].get('net_evaluations', 0))
+                                      for k in ('stage1', 'stage2', 'stage3')),
                'val_loss': h.get('val_loss'), 'test_nmae': _nmae(model, ds, ds.test),
                'zero_shot_nmae': _nmae(model, ds, ds.zero_shot),
                'goal_met': wall <= GOAL_TRAIN_S}
@@ -94,16 +116,26 @@ def run(quick: bool = False) -> dict:
                                    for m in ds.materials}
         out['models'][method] = rec
         models[method] = model
-    # the data-only model again with 2 torch threads (on a quiet 2-core machine; on a busy one
+    # data-only and PINN again with 2 torch threads (on a quiet 2-core machine; on a busy one
     # OpenMP barriers make 2 threads much slower)
-    t0, c0 = time.perf_counter(), time.process_time()
-    train_model(ds, 'data', deep_update(cfg, {'runtime': {'threads': 2}}), seed=0, progress=False)
-    out['data_threads2'] = {'wall_s': round(time.perf_counter() - t0, 3),
-                            'cpu_s': round(time.process_time() - c0, 3)}
     base = out['models']['data']['wall_s']
-    out['data_threads2']['ratio_vs_data'] = round(out['data_threads2']['wall_s'] / base, 3)
+    for method in ('data', 'pinn'):
+        t0, c0 = time.perf_counter(), time.process_time()
+        train_model(ds, method, deep_update(cfg, {'runtime': {'threads': 2}}), seed=0, progress=False)
+        rec = {'wall_s': round(time.perf_counter() - t0, 3), 'cpu_s': round(time.process_time() - c0, 3)}
+        rec['ratio_vs_data'] = round(rec['wall_s'] / base, 3)
+        rec['ratio_vs_1_thread'] = round(rec['wall_s'] / out['models'][method]['wall_s'], 3)
+        rec['goal_met'] = rec['wall_s'] <= GOAL_TRAIN_S
+        out[f'{method}_threads2'] = rec
     for rec in out['models'].values():
         rec['ratio_vs_data'] = round(rec['wall_s'] / base, 3) if base > 0 else None
+    # compute floor: the schedule's state-net evaluations x the time of one bare forward + backward
+    # of the same net per row (batch 512, 1 thread, this run): no optimiser, no loss, no overhead
+    floor_us = _bare_row_us(cfg)
+    out['bare_net_fwd_bwd_us_per_row'] = round(floor_us, 3)
+    for rec in out['models'].values():
+        rec['compute_floor_s'] = round(rec['net_evaluations'] * floor_us * 1e-6, 2)
+        rec['ratio_wall_vs_floor'] = round(rec['wall_s'] / max(rec['compute_floor_s'], 1e-9), 3)
     # inference latency
     model = models['pinn']
     mat = ds.materials[0]
