@@ -530,7 +530,10 @@ def build_report(results: dict, figures: Sequence = ()) -> str:
         '`(n=k)` marks a cell with fewer seeds)',
         f'- Cells: {len(ok)} done, {len(missing)} of this grid missing or failed'
         + (f' ({", ".join(missing[:10])}{"…" if len(missing) > 10 else ""})' if missing else '')
-        + f'; summed cell wall time {wall / 60:.1f} min',
+        + f'; summed cell wall time {wall / 60:.1f} min'
+        + (''.join(f'; run {i + 1}: {r["ok"]} cells in {r["wall_s"] / 60:.1f} min on {r["workers"]} '
+                   f'worker(s) ({r["ok"] / max(r["wall_s"] / 60, 1e-9):.1f} cells/min)'
+                   for i, r in enumerate(results.get('runs') or []))),
         '- Cells trained at (git commit, models-code hash): '
         + ', '.join(f'{c} ({n} cells)' for c, n in sorted(
             {c: sum(1 for x in ok if (x.get('git_commit'), x.get('code_hash')) == c)

@@ -331,8 +331,14 @@ def _run_cell(cell: dict) -> dict:
         phys = PhysicsConfig.from_config(_WORKER['dataset_cfg'])
         recs, arrays = evaluate_model(model, ds, data, phys, cell, cfg)
         recs.append(('train_wall_s', train_s, None))
+        h = model.history
         info = {'n_train': ds.condition['n_train'], 'n_test': ds.condition['n_test'],
-                'n_zero_shot': ds.condition['n_zero_shot'], 'torch_threads': torch.get_num_threads()}
+                'n_zero_shot': ds.condition['n_zero_shot'], 'torch_threads': torch.get_num_threads(),
+                'train_s': round(train_s, 3),
+                'stage_s': {k: round(float(h[k].get('seconds', 0.0)), 3)
+                            for k in ('stage1', 'stage2', 'stage3', 'ude_g') if k in h},
+                'net_evaluations': int(sum(int(h[k].get('net_evaluations', 0))
+                                           for k in ('stage1', 'stage2', 'stage3') if k in h))}
         return {'cell': cell, 'status': 'ok', 'records': recs, 'arrays': arrays, 'info': info,
                 'wall_s': time.perf_counter() - t0}
     except Exception as exc:  # noqa: BLE001 - a failed cell is reported, the study goes on
@@ -490,6 +496,12 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
     else:
         write_results(path, results)
     wall = time.perf_counter() - t0
+    if todo:        # the run log: wall time of each (resumed) run, for benchmarks and the report
+        results.setdefault('runs', []).append({
+            'finished': time.strftime('%Y-%m-%dT%H:%M:%S'), 'wall_s': round(wall, 1),
+            'workers': workers, 'ran': n_ok + n_failed, 'ok': n_ok, 'failed': n_failed,
+            'skipped': skipped})
+        write_results(path, results)
     summary = {'cells': len(cells), 'skipped': skipped, 'ran': n_ok + n_failed, 'ok': n_ok,
                'failed': n_failed, 'wall_s': wall, 'workers': workers, 'config_hash': chash,
                'cells_per_min': (n_ok / (wall / 60.0)) if n_ok and wall > 0 else None,

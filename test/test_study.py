@@ -39,6 +39,9 @@ def test_quick_study_covers_every_cell_of_its_grid(quick_study):
     assert {c['scope'] for c in cells} == {'interp', 'extrap'}
     assert results['failures'] == {}
     assert results['config']['quick'] is True and results['versions']['torch']
+    # the run log: one run that trained every cell
+    assert [(r['ok'], r['failed'], r['skipped']) for r in results['runs']] == [(len(cells), 0, 0)]
+    assert results['runs'][0]['wall_s'] > 0
     zs_names = [m.name for m in load_materials() if m.split == 'zero_shot']
     all_names = [m.name for m in load_materials()]
     for cell in cells:
@@ -122,6 +125,7 @@ def test_resume_skips_done_cells_and_reruns_only_missing_ones(quick_study):
     others = [r for r in after['records'] if r['cell'] != victim]
     assert others == [r for r in before['records'] if r['cell'] != victim]
     assert len(_records(after, victim)) == len(_records(before, victim))
+    assert [r['ok'] for r in after['runs']][-1] == 1     # the resumed run is logged too
 
 
 def test_config_hash_ignores_the_grid_but_not_training(tmp_path):

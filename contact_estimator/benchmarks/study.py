@@ -14,7 +14,9 @@ quick=False: the full default study takes far longer than a benchmark should, so
              both densities share). Extrapolation cells train on 60 % of the window, so the estimate
              errs on the slow side for them.
 Baseline in the same run: the sum of the cells' own wall times (serial equivalent), giving the
-parallel speed-up ratio.
+parallel speed-up ratio. full_default_compute_floor_min: the grid's state-net evaluations (from
+the sampled cells) x one bare forward + backward per row, divided by the workers: the time no
+schedule of this net can beat on this machine.
 """
 import tempfile
 import time
@@ -61,10 +63,13 @@ def run(quick: bool = False) -> dict:
         summary = {'cells': n_cells, 'ok': n_ok, 'failed': n_failed, 'wall_s': study_wall}
     per_variant = defaultdict(list)
     per_key = defaultdict(list)
+    evals_key = defaultdict(list)
     for info in results['cells'].values():
         if info.get('status') == 'ok':
             per_variant[_variant(info['cell'])].append(info['wall_s'])
             per_key[(_variant(info['cell']), info['cell']['density'])].append(info['wall_s'])
+            evals_key[(_variant(info['cell']), info['cell']['density'])].append(
+                info.get('net_evaluations', 0))
     serial = sum(sum(v) for v in per_variant.values())
     speedup = serial / summary['wall_s'] if summary['wall_s'] > 0 else None
     out = {'mode': 'quick study' if quick else 'sample of the full default study',
@@ -84,7 +89,22 @@ def run(quick: bool = False) -> dict:
                 if key in per_key:
                     return sum(per_key[key]) / len(per_key[key])
             return None
+        def cell_evals(c):
+            for key in ((_variant(c), c['density']), (_variant(c), 'dense')):
+                if key in evals_key:
+                    return sum(evals_key[key]) / len(evals_key[key])
+            return 0
+
         times = [cell_time(c) for c in full_cells]
+        # compute floor: every state-net evaluation of the grid at the bare forward + backward
+        # time per row (1 thread, this run), spread perfectly over the workers
+        from ..training import training_config
+        from .training import _bare_row_us
+        row_us = _bare_row_us(training_config(cfg.get('training', {}).get('preset')))
+        floor = sum(cell_evals(c) for c in full_cells) * row_us * 1e-6 / workers
+        out.update({'bare_net_fwd_bwd_us_per_row': round(row_us, 3),
+                    'full_default_net_evaluations': int(sum(cell_evals(c) for c in full_cells)),
+                    'full_default_compute_floor_min': round(floor / 60, 1)})
         missing = sorted({_variant(c) for c, t in zip(full_cells, times) if t is None})
         est = sum(t for t in times if t is not None) / speedup
         counts = Counter(_variant(c) for c in full_cells)
