@@ -300,6 +300,16 @@ def _ratio_gain(R, cond, base, cand, metric='mae_delta'):
     return (a - b) / a if a and math.isfinite(a) and math.isfinite(b) else float('nan')
 
 
+def _median_gain(R, cond, base, cand, metric='mae_delta'):
+    """Gain of the seed medians: robust to one seed whose model did not fit."""
+    a = [x for x in R.values(cond, *base, metric).values() if math.isfinite(x)]
+    b = [x for x in R.values(cond, *cand, metric).values() if math.isfinite(x)]
+    if not a or not b:
+        return float('nan')
+    ma, mb = float(np.median(a)), float(np.median(b))
+    return (ma - mb) / ma if ma else float('nan')
+
+
 def verdicts(R: Results) -> List[dict]:
     v = R.cfg.get('verdict') or {}
     out = []
@@ -336,9 +346,13 @@ def verdicts(R: Results) -> List[dict]:
                 extra += (f' — holds for {variant_name(*var)}, not for PINN with the paper\'s '
                           'collocation')
                 break
+    med = {d: _mean([_median_gain(R, c, data, pinn) for c in interp if c[0] == d])
+           for d in ('dense', 'sparse')}
     out.append({'claim': 'sparse', 'status': status,
                 'measured': f'PINN [paper] δ-MAE gain over data-only (interp conditions): sparse '
                             f'{fmt_pct(100 * gs)}, dense {fmt_pct(100 * gd)}'
+                            + (f' (gain of the seed medians: sparse {fmt_pct(100 * med["sparse"])}, '
+                               f'dense {fmt_pct(100 * med["dense"])})' if len(R.seeds) > 2 else '')
                             + (f'; other models: {extra}' if extra else ''),
                 'rule': f'judged on PINN with the paper\'s collocation: reproduced if gain(sparse) '
                         f'> gain(dense) and gain(sparse) > {thr:g}; partly if only one holds, or '
@@ -472,24 +486,31 @@ def verdicts(R: Results) -> List[dict]:
 
 
 def diagnostics(R: Results, threshold: float = 0.5) -> str:
-    """Cells whose models barely fit: regular nMAE δ above `threshold` (1.0 = the error of
-    predicting the material's mean δ for every sample, roughly)."""
+    """Models that barely fit: regular nMAE δ above `threshold` (1.0 = the error of predicting the
+    material's mean δ for every sample, roughly), checked per seed (a seed mean can hide one
+    failed seed)."""
     rows = []
     for cond in R.conditions:
         if cond[2] != 'interp':       # extrapolation errors are Table 6's subject, not a fit failure
             continue
         for var in R.variants(('data', 'pinn', 'pinn_penalty', 'ude')):
-            m, s, n = R.ms(cond, *var, 'nmae_delta')
-            if n and math.isfinite(m) and m > threshold:
-                rows.append([cond_name(cond), variant_name(*var), fmt(m, s, n)])
+            per_seed = R.values(cond, *var, 'nmae_delta')
+            bad = {sd: v for sd, v in sorted(per_seed.items()) if math.isfinite(v) and v > threshold}
+            if bad:
+                m, s, n = R.ms(cond, *var, 'nmae_delta')
+                rows.append([cond_name(cond), variant_name(*var),
+                             f'{len(bad)} of {len(per_seed)}: '
+                             + ', '.join(f'seed {sd} {v:.3g}' for sd, v in bad.items()),
+                             fmt(m, s, n)])
     if not rows:
         return (f'Every model fits its training materials (interpolation test nMAE δ ≤ '
-                f'{threshold:g} in every cell).')
-    return (f'These interpolation cells have a test nMAE δ above {threshold:g} (1 ≈ the error of '
-            'predicting each '
-            'material\'s mean δ): their models did not fit the data, and the verdicts that use them '
-            'reflect that, not the physics.\n\n'
-            + md_table(['condition', 'model', 'nMAE δ (regular)'], rows))
+                f'{threshold:g} for every seed of every cell).')
+    return (f'These interpolation models have a test nMAE δ above {threshold:g} (1 ≈ the error of '
+            'predicting each material\'s mean δ): they did not fit the data, and the means and '
+            'verdicts that include them reflect that failure, not what the physics does when the '
+            'fit succeeds.\n\n'
+            + md_table(['condition', 'model', 'seeds that did not fit (nMAE δ)', 'nMAE δ, all seeds'],
+                       rows))
 
 
 def verdict_section(R: Results) -> str:

@@ -235,3 +235,21 @@ def test_dense_collocation_evidence_turns_a_refutation_into_partly():
     got = {v['claim']: v for v in items}
     assert got['sparse']['status'] == 'partly' and 'PINN [dense]' in got['sparse']['measured']
     assert got['extrap']['status'] == 'partly'
+
+
+def test_fit_diagnostics_flag_one_failed_seed_that_the_mean_hides():
+    from contact_estimator.study_report import Results, diagnostics
+    mae = _grid({(d, s): {'data': 1.0, 'pinn': 1.0, 'pinn_penalty': 1.0}
+                 for d in ('dense', 'sparse') for s in ('interp', 'extrap')})
+    res = _synthetic_results(mae, {}, 0.0, {'train': 0.05, 'zero_shot': 0.05})
+    for r in res['records']:          # nMAE: seeds 0, 2 fit (0.05), seed 1 of sparse PINN does not
+        if r['metric'] == 'mae_delta':
+            bad = (r['density'], r['scope'], r['method'], r['seed']) == ('sparse', 'interp', 'pinn', 1)
+            res['records'].append(dict(r, metric='nmae_delta', value=0.9 if bad else 0.05))
+    text = diagnostics(Results(res))
+    assert 'seed 1 0.9' in text and '1 of 3' in text
+    assert text.count('| sparse') == 1          # only that model; its mean (0.33) is below 0.5
+    for r in res['records']:
+        if r['metric'] == 'nmae_delta':
+            r['value'] = 0.05
+    assert diagnostics(Results(res)).startswith('Every model fits')
