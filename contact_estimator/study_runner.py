@@ -46,6 +46,10 @@ STATE_CHANNELS = ('delta', 'v', 'z', 'f_n', 'f_t')
 # ----------------------------------------------------------------------------- configuration
 def load_study_config(path=None, quick: bool = False) -> dict:
     cfg = load_yaml(path or 'study')
+    base = cfg.pop('extends', None)
+    if base:                 # a variant study: the named config, with this file merged on top
+        cfg = deep_update(load_study_config(base, quick=False), cfg)
+        cfg.pop('quick', None)
     quick_cfg = cfg.pop('quick', None) or {}
     if quick:
         cfg = deep_update(cfg, quick_cfg)

@@ -253,3 +253,16 @@ def test_fit_diagnostics_flag_one_failed_seed_that_the_mean_hides():
         if r['metric'] == 'nmae_delta':
             r['value'] = 0.05
     assert diagnostics(Results(res)).startswith('Every model fits')
+
+
+def test_variant_study_extends_the_default_config():
+    cfg = study_runner.load_study_config('study_physics_weight10')
+    base = study_runner.load_study_config()
+    assert cfg['grid']['scopes'] == ['interp'] and cfg['grid']['methods'] == ['data', 'pinn']
+    assert cfg['training']['overrides']['loss']['physics']['weight'] == 10.0
+    assert cfg['evaluation'] == base['evaluation'] and cfg['verdict'] == base['verdict']
+    assert 'extends' not in cfg and cfg['quick'] is False
+    tcfg = study_runner.resolve_training_config(cfg['training'])
+    assert tcfg['loss']['physics']['weight'] == 10.0
+    assert study_runner.study_hash(cfg)[0] != study_runner.study_hash(base)[0]
+    assert len(study_runner.expand_cells(cfg)) == 2 * 2 * 2 * 3
