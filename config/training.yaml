@@ -53,6 +53,9 @@ loss:
     mass: null             # null: physics.mass of config/dataset.yaml
     # total = data + weight * sum_i lambda_i MSE(R_i / scale_i) (+ penalty); lambda_i adaptive
     weight: 100.0          # residuals are normalised by 2x max amplitudes: x100 balances them with the data loss
+    # measured trade-off (3 seeds, interp, paper collocation; docs/results and
+    # docs/results/physics_weight10): 100 -> dense-data PINN 52 % below data-only in delta-MAE, but
+    # the sparse PINN did not fit in 2 of 3 seeds; 10 -> 33 % on dense and on sparse, every seed fits
     # residuals are made dimensionless per row: R1, R3 / (model's v scale), R2 / (k * model's delta scale)
     adaptive:
       beta: 0.95
