@@ -243,6 +243,19 @@ class ContactModel:
         return Prediction(state[..., 0], state[..., 1], state[..., 2], f_n, f_t,
                           abs_fn_mu - abs_ft, abs_ft <= abs_fn_mu + np.float32(CONE_EPSILON))
 
+    def state_nmae(self, materials: List[Material], samples) -> Optional[np.ndarray]:
+        """Per-channel (delta, v, z) MAE / std of the ground truth, per material of `samples`
+        (Samples with y_true; material_index into `materials`), averaged over those materials.
+        None when `samples` is empty."""
+        errs = []
+        for i, mat in enumerate(materials):
+            sel = samples.material_index == i
+            if np.any(sel):
+                truth = samples.y_true[sel]
+                pred = self.predict_state(mat, samples.t[sel])
+                errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
+        return np.mean(errs, axis=0) if errs else None
+
     # ------------------------------------------------------------------ UDE
     def _require_ude(self):
         if self.net.g is None:

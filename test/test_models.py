@@ -191,6 +191,28 @@ def test_predict_shapes_forces_and_backends_agree():
     assert np.all(np.abs(p.z) <= 1.2 * mat.v_s + 1e-9)
 
 
+def test_state_nmae_hand_values():
+    """Truth = prediction + known offsets: per-material MAE / std(truth), averaged over materials."""
+    from contact_estimator.dataset import Samples
+    model = _untrained_model()
+    mats = MATERIALS[:2]
+    t = np.array([0.1, 0.2, 0.3, 0.4])
+    rows, mi, ts, expect = [], [], [], []
+    for i, (mat, off) in enumerate(zip(mats, (np.array([1e-3, 2e-3, 0.0]), np.array([0.0, 1e-2, 5e-3])))):
+        pred = model.predict_state(mat, t).astype(np.float64)
+        sign = np.where(np.arange(len(t)) % 2 == 0, 1.0, -1.0)[:, None]
+        truth = pred + sign * off
+        rows.append(truth)
+        mi.append(np.full(len(t), i))
+        ts.append(t)
+        expect.append(off / np.std(truth, axis=0))
+    samples = Samples(np.concatenate(mi), np.concatenate(ts), np.concatenate(rows),
+                      np.zeros(2 * len(t)), np.concatenate(rows))
+    np.testing.assert_allclose(model.state_nmae(mats, samples), np.mean(expect, axis=0), rtol=1e-4)
+    empty = samples.subset(np.zeros(len(samples), bool))
+    assert model.state_nmae(mats, empty) is None
+
+
 def test_predict_rejects_bad_input():
     model = _untrained_model()
     with pytest.raises(ValueError, match='lacks'):

@@ -28,14 +28,7 @@ def small():
 
 def nmae(model, ds, samples):
     """Mean over materials of MAE / std(truth), per channel (delta, v, z)."""
-    errs = []
-    for i, mat in enumerate(ds.materials):
-        sel = samples.material_index == i
-        if np.any(sel):
-            pred = model.predict(mat, samples.t[sel]).state()
-            truth = samples.y_true[sel]
-            errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
-    return np.mean(errs, axis=0)
+    return model.state_nmae(ds.materials, samples)
 
 
 def test_pinn_beats_data_only_on_sparse_data(small):

@@ -37,14 +37,8 @@ def _data(quick: bool):
 
 
 def _nmae(model, ds, samples):
-    errs = []
-    for i, mat in enumerate(ds.materials):
-        sel = samples.material_index == i
-        if np.any(sel):
-            pred = model.predict(mat, samples.t[sel]).state()
-            truth = samples.y_true[sel]
-            errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
-    return [round(float(x), 4) for x in np.mean(errs, axis=0)] if errs else None
+    err = model.state_nmae(ds.materials, samples)
+    return None if err is None else [round(float(x), 4) for x in err]
 
 
 def _latency_us(fn, n):
