@@ -300,6 +300,16 @@ def _ratio_gain(R, cond, base, cand, metric='mae_delta'):
     return (a - b) / a if a and math.isfinite(a) and math.isfinite(b) else float('nan')
 
 
+def _grade_at_most(value, reproduced: float, partly: float) -> str:
+    """Status of a claim whose measure must be small: reproduced if value <= `reproduced`, partly
+    if <= `partly`, refuted above; 'not measured' for NaN."""
+    if not math.isfinite(value):
+        return 'not measured'
+    if value <= reproduced:
+        return 'reproduced'
+    return 'partly' if value <= partly else 'refuted'
+
+
 def _median_gain(R, cond, base, cand, metric='mae_delta'):
     """Gain of the seed medians: robust to one seed whose model did not fit."""
     a = [x for x in R.values(cond, *base, metric).values() if math.isfinite(x)]
@@ -399,14 +409,7 @@ def verdicts(R: Results) -> List[dict]:
     phys = _mean([gaps.get(pinn, float('nan')), gaps.get(pen, float('nan'))])
     g_ok, g_part = float(v.get('zero_shot_gap_reproduced', 0.05)), float(
         v.get('zero_shot_gap_partly', 0.25))
-    if not math.isfinite(phys):
-        status = 'not measured'
-    elif phys <= g_ok:
-        status = 'reproduced'
-    elif phys <= g_part:
-        status = 'partly'
-    else:
-        status = 'refuted'
+    status = _grade_at_most(phys, g_ok, g_part)
     out.append({'claim': 'zero_shot', 'status': status,
                 'measured': 'normalized δ-MAE gap zero-shot vs regular (interp conditions): '
                             + '; '.join(f'{variant_name(*k)} {fmt_pct(100 * g)}'
@@ -423,14 +426,7 @@ def verdicts(R: Results) -> List[dict]:
     e_ok, e_part = float(v.get('extrap_gain_reproduced', 0.05)), float(
         v.get('extrap_gain_partly', 0.20))
     best = max([g for g in (ge, gpe) if math.isfinite(g)], default=float('nan'))
-    if not math.isfinite(best):
-        status = 'not measured'
-    elif best <= e_ok:
-        status = 'reproduced'
-    elif best <= e_part:
-        status = 'partly'
-    else:
-        status = 'refuted'
+    status = _grade_at_most(best, e_ok, e_part)
     dense_g = {var: _mean([_ratio_gain(R, c, data, var) for c in extrap])
                for var in R.variants() if var[1] == 'dense'}
     extra = '; '.join(f'{variant_name(*var)} {fmt_pct(100 * g)}' for var, g in dense_g.items())
