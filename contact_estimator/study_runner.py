@@ -339,10 +339,7 @@ def _run_cell(cell: dict) -> dict:
         info = {'n_train': ds.condition['n_train'], 'n_test': ds.condition['n_test'],
                 'n_zero_shot': ds.condition['n_zero_shot'], 'torch_threads': torch.get_num_threads(),
                 'train_s': round(train_s, 3),
-                'stage_s': {k: round(float(h[k].get('seconds', 0.0)), 3)
-                            for k in ('stage1', 'stage2', 'stage3', 'ude_g') if k in h},
-                'net_evaluations': int(sum(int(h[k].get('net_evaluations', 0))
-                                           for k in ('stage1', 'stage2', 'stage3') if k in h))}
+                'stage_s': h['stage_seconds'], 'net_evaluations': h['net_evaluations']}
         return {'cell': cell, 'status': 'ok', 'records': recs, 'arrays': arrays, 'info': info,
                 'wall_s': time.perf_counter() - t0}
     except Exception as exc:  # noqa: BLE001 - a failed cell is reported, the study goes on

@@ -695,6 +695,9 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
             history['residual_weights'] = obj.weights.weights()
             history['residual_ratios'] = obj.weights.ratios
     history['val_loss'] = val
+    stages = [k for k in ('stage1', 'stage2', 'stage3', 'ude_g') if k in history]
+    history['stage_seconds'] = {k: round(float(history[k].get('seconds', 0.0)), 3) for k in stages}
+    history['net_evaluations'] = int(sum(int(history[k].get('net_evaluations', 0)) for k in stages))
     history['seconds'] = time.perf_counter() - t_start
     scalers = {'loss_scale': prob.loss_scale.tolist(), 'mass': prob.mass}
     model = ContactModel(net, method, cfg, dataset.materials, history, dict(dataset.condition),

@@ -43,21 +43,18 @@ def output_of(proc) -> str:
 def stop(proc, sig=signal.SIGINT, timeout=20.0) -> int:
     if proc.poll() is None:
         proc.send_signal(sig)
+    return wait_exit(proc, timeout, what=f'stop within {timeout} s of {sig!r}')
+
+
+def wait_exit(proc, timeout: float, what: str = None) -> int:
+    """Exit code of `proc` within `timeout` s; else kill it and fail with its output."""
     try:
         return proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
         proc.kill()
         proc.wait(timeout=10)
-        pytest.fail(f'process did not stop within {timeout} s of {sig!r}:\n{output_of(proc)[-3000:]}')
-
-
-def wait_exit(proc, timeout: float) -> int:
-    try:
-        return proc.wait(timeout=timeout)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait(timeout=10)
-        pytest.fail(f'process did not finish within {timeout} s:\n{output_of(proc)[-3000:]}')
+        pytest.fail(f'process did not {what or f"finish within {timeout} s"}:\n'
+                    f'{output_of(proc)[-3000:]}')
 
 
 def wait_for_text(proc, text: str, timeout: float) -> None:

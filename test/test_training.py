@@ -212,6 +212,8 @@ def test_minibatch_training_deterministic_and_covers_dense_collocation(small):
     np.testing.assert_array_equal(a.predict('material_3', t).state(), b.predict('material_3', t).state())
     assert a.history['stage2']['loss'] == b.history['stage2']['loss']
     assert a.history['n_collocation'] == len(ds.collocation) > len(ds.train)
+    assert a.history['net_evaluations'] == b.history['net_evaluations'] > 0
+    assert set(a.history['stage_seconds']) == {'stage1', 'stage2', 'stage3'}
     # mini-batches change the optimisation path (so they are really used)
     full = train_model(ds, 'pinn', training_config('quick', overrides={'schedule': {
         'stage1': {'epochs': 4}, 'stage2': {'epochs': 3}, 'stage3': {'max_iter': 3}}}),

@@ -90,15 +90,13 @@ def run(quick: bool = False) -> dict:
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         h = model.history
         rec = {'wall_s': round(wall, 3), 'cpu_s': round(cpu, 3),
-               'stage_s': {k: round(h[k].get('seconds', 0.0), 3)
-                           for k in ('stage1', 'stage2', 'stage3', 'ude_g') if k in h},
+               'stage_s': h['stage_seconds'],
                'stage1_epochs': h['stage1'].get('epochs_run'),
                'stage1_early_stop': h['stage1'].get('stopped_early'),
                'stage2_epochs': h['stage2'].get('epochs_run'),
                'lbfgs_iters': h['stage3'].get('n_iter'), 'lbfgs_evals': h['stage3'].get('func_evals'),
                'lbfgs_stop': h['stage3'].get('stop_reason'),
-               'net_evaluations': sum(int(h[k].get('net_evaluations', 0))
-                                      for k in ('stage1', 'stage2', 'stage3')),
+               'net_evaluations': h['net_evaluations'],
                'val_loss': h.get('val_loss'), 'test_nmae': _nmae(model, ds, ds.test),
                'zero_shot_nmae': _nmae(model, ds, ds.zero_shot),
                'goal_met': wall <= GOAL_TRAIN_S}
