@@ -34,10 +34,10 @@ setup(
     tests_require=['pytest'],
     entry_points={
         'console_scripts': [
-            'replay = contact_estimator.replay_node:main',
-            'estimator = contact_estimator.estimator_node:main',
-            'recorder = contact_estimator.recorder_node:main',
-            'trainer = contact_estimator.trainer_cli:main',
+            'replay = contact_estimator.ros.replay_node:main',
+            'estimator = contact_estimator.ros.estimator_node:main',
+            'recorder = contact_estimator.ros.recorder_node:main',
+            'trainer = contact_estimator.training.cli:main',
             'contact-estimator = contact_estimator.cli:main',
         ],
     },

@@ -11,28 +11,28 @@ import os
 import sys
 from typing import List, Optional
 
-from . import __version__
+from contact_estimator import __version__
 
 PROG = 'contact-estimator'
 
 # name -> (module, one-line description, runs DDS by itself and needs a private domain when none is set)
 SUBCOMMANDS = {
-    'generate': ('contact_estimator.generate',
+    'generate': ('contact_estimator.data.generate',
                  'simulate LuGre contact streams and write them as rosbag2 MCAP bags', False),
-    'train': ('contact_estimator.trainer_cli',
+    'train': ('contact_estimator.training.cli',
               'train a contact model (data-only MLP, PINN, PINN+cone penalty, UDE) from a bag', False),
-    'study': ('contact_estimator.study_runner',
+    'study': ('contact_estimator.study.cli',
               'run the comparison study (methods x noise x density x seeds) and write its report', False),
-    'replay': ('contact_estimator.replay_node',
+    'replay': ('contact_estimator.ros.replay_node',
                'ROS 2 node: publish a recorded contact bag on its topics in (scaled) real time', False),
-    'estimator': ('contact_estimator.estimator_node',
+    'estimator': ('contact_estimator.ros.estimator_node',
                   'ROS 2 node: estimate contact forces live from measured state with a trained model',
                   False),
-    'record': ('contact_estimator.recorder_node',
+    'record': ('contact_estimator.ros.recorder_node',
                'ROS 2 node: record contact topics into a rosbag2 MCAP bag', False),
     'demo': ('contact_estimator.demo',
              'end-to-end run: generate, train, replay + estimate live over ROS 2, record, report', True),
-    'bench': ('contact_estimator.bench',
+    'bench': ('contact_estimator.bench.runner',
               'run all benchmarks and write reports/bench/bench.json', False),
 }
 
@@ -125,7 +125,7 @@ def main(argv: Optional[List[str]] = None) -> int:
         if wants_domain and not is_help and 'ROS_DOMAIN_ID' not in os.environ:
             # A self-contained run (the demo) must never talk to anybody else's DDS graph:
             # reserve a private domain (loopback only) for it and every process it starts.
-            from .ros_env import reserved_domain
+            from contact_estimator.ros.ros_env import reserved_domain
             with reserved_domain(apply_to_os_environ=True) as env:
                 print(f'[{PROG}] {sub}: DDS on loopback only, ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}',
                       flush=True)

@@ -51,7 +51,7 @@ def step(n: int, text: str) -> None:
 @contextmanager
 def demo_domain():
     """The caller's isolated domain if it has one (tests), else a freshly reserved one."""
-    from .ros_env import isolated_env, reserved_domain
+    from contact_estimator.ros.ros_env import isolated_env, reserved_domain
     if os.environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') == 'LOCALHOST' and os.environ.get('ROS_DOMAIN_ID'):
         yield isolated_env(int(os.environ['ROS_DOMAIN_ID']))
     else:
@@ -69,7 +69,7 @@ class NodeProcess:
         package_root = str(Path(__file__).resolve().parent.parent)
         env = dict(env)
         env['PYTHONPATH'] = os.pathsep.join(filter(None, [package_root, env.get('PYTHONPATH')]))
-        self.proc = subprocess.Popen([sys.executable, '-m', f'contact_estimator.{module}', '--ros-args',
+        self.proc = subprocess.Popen([sys.executable, '-m', f'contact_estimator.ros.{module}', '--ros-args',
                                       '--params-file', str(self.params_file)], env=env,
                                      stdout=self._log, stderr=subprocess.STDOUT)
 
@@ -113,7 +113,7 @@ class NodeProcess:
 
 def run_live(dataset: Path, model: Path, material: str, rate: float, out: Path, timeout: float) -> dict:
     """replay -> estimator -> recorder on an isolated domain; returns the recorded bag path + node info."""
-    from .contact_topics import topic_name
+    from contact_estimator.data.topics import topic_name
     measured = topic_name(material, 'measured_state')
     live_bag = out / 'live_bag'
     procs: List[NodeProcess] = []
@@ -165,8 +165,8 @@ def summarize(live_bag: Path, material: str) -> dict:
     from rclpy.serialization import deserialize_message
     from sensor_msgs.msg import JointState
 
-    from .bag_reader import BagReader
-    from .contact_topics import topic_name
+    from contact_estimator.bags.reader import BagReader
+    from contact_estimator.data.topics import topic_name
     reader = BagReader(live_bag)
     msgs = {}
     for raw in reader.messages():
@@ -229,7 +229,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     try:
         if args.rate <= 0:
             raise DemoError(f'--rate must be > 0, got {args.rate}')
-        from . import generate
+        from contact_estimator.data import generate
         step(1, f'generating the dataset bag {dataset}')
         if generate.main(['--out', str(dataset), '--force']) != 0:
             raise DemoError('dataset generation failed')
@@ -240,7 +240,7 @@ def main(argv: Optional[List[str]] = None) -> int:
                 raise DemoError(f'--model {model} not found')
             trained = False
         else:
-            from . import trainer_cli
+            from contact_estimator.training import cli as trainer_cli
             model = out / f'model_{args.method}.pt'
             step(2, f'training a {args.method} model (preset {args.preset}) -> {model}')
             t0 = time.perf_counter()

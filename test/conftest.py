@@ -8,7 +8,7 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from contact_estimator.ros_env import reserved_domain  # noqa: E402
+from contact_estimator.ros.ros_env import reserved_domain  # noqa: E402
 
 
 @pytest.fixture(scope='session', autouse=True)

@@ -9,15 +9,23 @@ import numpy as np
 import pytest
 import yaml
 
-from contact_estimator import contact_topics as ct
-from contact_estimator.bag_reader import BagReader
-from contact_estimator.bag_records import (BagMetadata, dump_qos_profiles, parse_qos_profiles,
-                                           qos_profile)
-from contact_estimator.bag_writer import BagWriter
+from contact_estimator.bags import cdr
+from contact_estimator.bags.metadata import (
+    BagMetadata,
+    dump_qos_profiles,
+    parse_qos_profiles,
+    qos_profile,
+)
+from contact_estimator.bags.reader import BagReader
+from contact_estimator.bags.schemas import DELIMITER, schema_for, split_schema_text
+from contact_estimator.bags.writer import BagWriter
 from contact_estimator.config import share_dir
-from contact_estimator.dataset import ContactData, MaterialSeries, synthetic_contact_data
-from contact_estimator.materials import load_materials, lookup
-from contact_estimator.msg_schemas import DELIMITER, schema_for, split_schema_text
+from contact_estimator.data import contact_bag
+from contact_estimator.data import topics as ct
+from contact_estimator.data.series import ContactData, MaterialSeries
+from contact_estimator.data.synthetic import synthetic_contact_data
+from contact_estimator.physics.lugre import STATE_NAMES
+from contact_estimator.physics.materials import load_materials, lookup
 
 MATERIALS = load_materials()
 TYPES = (ct.JOINT_STATE, ct.WRENCH_STAMPED, ct.DIAGNOSTIC_STATUS)
@@ -36,7 +44,7 @@ def data():
 @pytest.fixture(scope='module')
 def bag(data, tmp_path_factory):
     path = tmp_path_factory.mktemp('bags') / 'contact'
-    ct.write_contact_bag(path, data)
+    contact_bag.write_contact_bag(path, data)
     return path
 
 
@@ -308,8 +316,14 @@ def test_contact_data_from_talker_bag_names_missing_topics(real_bags_dir, tmp_pa
 def test_reader_reads_a_bag_written_by_rosbags(tmp_path):
     """A second, independent writer (rosbags, metadata v9, its own MCAP storage and schemas):
     our reader lists it, decodes it and builds contact data from it."""
-    from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, \
-        QosReliability, QosTime
+    from rosbags.interfaces import (
+        Qos,
+        QosDurability,
+        QosHistory,
+        QosLiveliness,
+        QosReliability,
+        QosTime,
+    )
     from rosbags.rosbag2 import StoragePlugin, Writer
     store = jazzy_store()
     mat = lookup(MATERIALS, 'material_9')
@@ -350,7 +364,7 @@ def test_reader_reads_a_bag_written_by_rosbags(tmp_path):
         cd.topic: 1, cm.topic: 20, cf.topic: 20}
     assert reader.topics[cd.topic].offered_qos_profiles[0]['durability'] == 'transient_local'
     assert reader.topics[cm.topic].type_hash == store.hash_rihs01(ct.JOINT_STATE)
-    data = ct.read_contact_bag(path)
+    data = contact_bag.read_contact_bag(path)
     (series,) = data.series
     assert series.material == mat
     np.testing.assert_array_equal(series.measured, values)
@@ -370,7 +384,7 @@ def assert_same_contact_data(a: ContactData, b: ContactData, truth=True):
 
 
 def test_round_trip_contact_data(bag, data):
-    back = ct.read_contact_bag(bag)
+    back = contact_bag.read_contact_bag(bag)
     assert_same_contact_data(data, back)
     src = back.source
     assert src['kind'] == 'bag' and src['path'] == str(bag.resolve())
@@ -380,17 +394,17 @@ def test_round_trip_contact_data(bag, data):
     assert src['dataset']['solver'] == data.source['solver']
     assert src['dropped'] == {} and not src['recovered']
     # one material only, and a bare .mcap file
-    one = ct.read_contact_bag(bag / 'contact_0.mcap', materials=['material_6'])
+    one = contact_bag.read_contact_bag(bag / 'contact_0.mcap', materials=['material_6'])
     assert [s.material.name for s in one.series] == ['material_6']
     assert_same_contact_data(ContactData([data.get('material_6')]), one)
     with pytest.raises(ValueError, match='material_42'):
-        ct.read_contact_bag(bag, materials=['material_42'])
+        contact_bag.read_contact_bag(bag, materials=['material_42'])
 
 
 def test_split_bag_reads_in_time_order(data, tmp_path):
     small = ContactData(data.series[:3], data.source)
     path = tmp_path / 'split'
-    ct.write_contact_bag(path, small, split_messages=1000)
+    contact_bag.write_contact_bag(path, small, split_messages=1000)
     files = sorted(path.glob('*.mcap'))
     n = 3 * (1 + 4 * 501)
     assert len(files) == -(-n // 1000)
@@ -405,7 +419,7 @@ def test_split_bag_reads_in_time_order(data, tmp_path):
     assert times == sorted(times)
     ros, _ = rosbags_messages(path)
     assert sorted((m[0], m[2]) for m in ros) == sorted((r.topic, r.log_time_ns) for r in raws)
-    assert_same_contact_data(small, ct.read_contact_bag(path))
+    assert_same_contact_data(small, contact_bag.read_contact_bag(path))
     # without metadata.yaml (writer killed before writing it): files in _N order
     (path / 'metadata.yaml').unlink()
     assert [r.log_time_ns for r in BagReader(path).messages()] == times
@@ -427,8 +441,8 @@ def test_split_files_out_of_time_order_are_merged(tmp_path):
 def _chunk_layout(path):
     """[(chunk start offset, end offset incl. message indexes, n messages)] via the mcap package."""
     from mcap.reader import make_reader
-    from mcap.stream_reader import breakup_chunk
     from mcap.records import Chunk, Message
+    from mcap.stream_reader import breakup_chunk
     with open(path, 'rb') as fh:
         summary = make_reader(fh).get_summary()
         out = []
@@ -452,7 +466,7 @@ def _file_order_messages(path):
 def test_truncated_mcap_recovered_up_to_last_complete_chunk(data, tmp_path):
     small = ContactData(data.series[:2], data.source)
     full_dir = tmp_path / 'full'
-    ct.write_contact_bag(full_dir, small, chunk_size=8192)
+    contact_bag.write_contact_bag(full_dir, small, chunk_size=8192)
     full = full_dir / 'full_0.mcap'
     layout = _chunk_layout(full)
     assert len(layout) >= 6
@@ -474,7 +488,7 @@ def test_truncated_mcap_recovered_up_to_last_complete_chunk(data, tmp_path):
         if label == 'no_summary':
             assert n_keep == len(everything)
         # the contact reader works on the recovered part (unpaired tail samples dropped, counted)
-        back = ct.read_contact_bag(d, on_invalid='raise')
+        back = contact_bag.read_contact_bag(d, on_invalid='raise')
         assert back.source['recovered']
         for s in back.series:
             full_s = small.get(s.material.name)
@@ -525,9 +539,13 @@ def _raw_contact_bag(path, material, stamps_m, values, stamps_f, forces, descrip
                 continue
             w.add_topic(topic, ct.KINDS[kind], ct.qos_for(kind))
         if serializer == 'rclpy':
-            from contact_estimator.contact_messages import descriptor_status, joint_state, \
-                wrench_stamped
             from rclpy.serialization import serialize_message
+
+            from contact_estimator.ros.messages import (
+                descriptor_status,
+                joint_state,
+                wrench_stamped,
+            )
             enc_d = lambda m: serialize_message(descriptor_status(m))  # noqa: E731
             enc_j = lambda s, v: serialize_message(joint_state(s, v))  # noqa: E731
             enc_w = lambda s, f: serialize_message(wrench_stamped(s, f))  # noqa: E731
@@ -557,7 +575,7 @@ def test_recorder_style_bag_arbitrary_stamps(tmp_path, serializer):
     f_vals = np.delete(s.f_ext, 0)
     path = tmp_path / f'rec_{serializer}'
     _raw_contact_bag(path, s.material, stamps, s.measured, f_stamps, f_vals, serializer=serializer)
-    back = ct.read_contact_bag(path)
+    back = contact_bag.read_contact_bag(path)
     (got,) = back.series
     assert got.material == s.material and got.true_state is None
     np.testing.assert_array_equal(got.measured, s.measured[1:])
@@ -581,8 +599,8 @@ def test_bad_samples_raise_or_are_dropped(tmp_path):
     path = tmp_path / 'bad'
     _raw_contact_bag(path, s.material, m_stamps, values, stamps, s.f_ext, arrival=True)
     with pytest.raises(ValueError, match=r'measured_state: 2 sample\(s\) with NaN/Inf'):
-        ct.read_contact_bag(path)
-    back = ct.read_contact_bag(path, on_invalid='drop')
+        contact_bag.read_contact_bag(path)
+    back = contact_bag.read_contact_bag(path, on_invalid='drop')
     dropped = back.source['dropped']['material_3']
     assert dropped['NaN/Inf values'] == 2
     assert dropped['duplicate stamps'] == 2
@@ -592,7 +610,7 @@ def test_bad_samples_raise_or_are_dropped(tmp_path):
     # the applied_force samples of the dropped stamps 20, 25, 27 have no partner -> dropped too
     assert dropped['no measured_state sample at the same stamp'] == 5
     with pytest.raises(ValueError, match='on_invalid'):
-        ct.read_contact_bag(path, on_invalid='ignore')
+        contact_bag.read_contact_bag(path, on_invalid='ignore')
 
 
 def test_missing_descriptor_or_wrong_type_is_named(tmp_path):
@@ -602,7 +620,7 @@ def test_missing_descriptor_or_wrong_type_is_named(tmp_path):
     _raw_contact_bag(path, s.material, stamps, s.measured, stamps, s.f_ext, descriptor=False)
     with pytest.raises(ValueError, match=r"material 'material_3' lacks its descriptor: missing "
                                          r'/contact/material_3/descriptor'):
-        ct.read_contact_bag(path)
+        contact_bag.read_contact_bag(path)
     path = tmp_path / 'emptydesc'
     with BagWriter(path) as w:
         w.add_topic('/contact/material_3/descriptor', ct.DIAGNOSTIC_STATUS)
@@ -611,13 +629,14 @@ def test_missing_descriptor_or_wrong_type_is_named(tmp_path):
         w.write('/contact/material_3/descriptor', ct.descriptor_msg(s.material), 1)
     with pytest.raises(ValueError, match='applied_force has type sensor_msgs/msg/JointState, '
                                          'expected geometry_msgs/msg/WrenchStamped'):
-        ct.read_contact_bag(path)
+        contact_bag.read_contact_bag(path)
 
 
 def test_fast_decoders_equal_rosbags_and_rclpy():
     from rclpy.serialization import deserialize_message, serialize_message
     from sensor_msgs.msg import JointState
-    from contact_estimator.contact_messages import joint_state, wrench_stamped
+
+    from contact_estimator.ros.messages import joint_state, wrench_stamped
     rng = np.random.default_rng(2)
     store = jazzy_store()
     enc_j = BagWriterEncoders.get(ct.JOINT_STATE)
@@ -630,12 +649,12 @@ def test_fast_decoders_equal_rosbags_and_rclpy():
     js[7] = enc_j(dict(ct.joint_state_msg(stamps[7], vals[7][[2, 0, 1]]), name=['z', 'delta', 'v']))
     js[8] = enc_j(dict(ct.joint_state_msg(stamps[8], vals[8]),
                        header={'stamp': ct.stamp_of(stamps[8]), 'frame_id': 'other_frame'}))
-    st, got = ct.decode_joint_states(js)
+    st, got = cdr.decode_joint_states(js, STATE_NAMES)
     ref = [store.deserialize_cdr(b, ct.JOINT_STATE) for b in js]
     assert st.tolist() == [r.header.stamp.sec * 10**9 + r.header.stamp.nanosec for r in ref]
     np.testing.assert_array_equal(got, vals)
     ws = [enc_w(ct.wrench_msg(s, f, f * 2)) for s, f in zip(stamps, forces)]
-    st, force, torque = ct.decode_wrenches(ws)
+    st, force, torque = cdr.decode_wrenches(ws)
     ref = [store.deserialize_cdr(b, ct.WRENCH_STAMPED) for b in ws]
     np.testing.assert_array_equal(force, [[r.wrench.force.x, r.wrench.force.y, r.wrench.force.z]
                                           for r in ref])
@@ -643,16 +662,16 @@ def test_fast_decoders_equal_rosbags_and_rclpy():
     assert st.tolist() == stamps
     # rclpy's serialization (garbage padding bytes, trailing bytes) decodes to the same values
     rj = [serialize_message(joint_state(s, v)) for s, v in zip(stamps, vals)]
-    st, got = ct.decode_joint_states(rj)
+    st, got = cdr.decode_joint_states(rj, STATE_NAMES)
     np.testing.assert_array_equal(got, vals)
     assert st.tolist() == stamps
     ref = deserialize_message(rj[3], JointState)
     assert list(ref.position) == list(got[3])
     rw = [serialize_message(wrench_stamped(s, float(f))) for s, f in zip(stamps, forces)]
-    np.testing.assert_array_equal(ct.decode_wrenches(rw)[1][:, 2], forces)
+    np.testing.assert_array_equal(cdr.decode_wrenches(rw)[1][:, 2], forces)
     with pytest.raises(ValueError, match='lack'):
-        ct.decode_joint_states([enc_j(dict(ct.joint_state_msg(1, [1, 2]), name=['a', 'b']))],
-                               names=ct.STATE_NAMES)
+        cdr.decode_joint_states([enc_j(dict(ct.joint_state_msg(1, [1, 2]), name=['a', 'b']))],
+                               names=STATE_NAMES)
 
 
 class BagWriterEncoders:
@@ -710,7 +729,7 @@ def test_writer_refuses_bad_use(tmp_path):
 
 # --- generate CLI and the committed sample bag -----------------------------------------------------
 def test_generate_cli(tmp_path, capsys):
-    from contact_estimator import generate
+    from contact_estimator.data import generate
     out = tmp_path / 'gen'
     args = ['--out', str(out), '--materials', 'material_1,3', '--noise', '0.02',
             '--noise-mode', 'absolute', '--seed', '5']
@@ -753,7 +772,7 @@ def test_committed_sample_bag(data):
 def test_fixed_layout_encoders_are_byte_identical_to_mcap_ros2():
     rng = np.random.default_rng(4)
     enc_j, enc_w = BagWriterEncoders.get(ct.JOINT_STATE), BagWriterEncoders.get(ct.WRENCH_STAMPED)
-    fast_j, fast_w = ct.joint_state_encoder(enc_j), ct.wrench_encoder(enc_w)
+    fast_j, fast_w = contact_bag.joint_state_encoder(enc_j), contact_bag.wrench_encoder(enc_w)
     for stamp in [0, 1, 10**9 - 1, 1_700_000_000_123_456_789, (2**31 - 1) * 10**9 + 999_999_999]:
         v = rng.standard_normal(3).tolist()
         assert fast_j(stamp, v) == enc_j(ct.joint_state_msg(stamp, v))
@@ -770,7 +789,7 @@ def test_struct_layout_of_a_joint_state_message():
     b = BagWriterEncoders.get(ct.JOINT_STATE)(ct.joint_state_msg(3 * 10**9 + 7, [1.0, 2.0, 3.0]))
     assert b[:4] == b'\x00\x01\x00\x00'
     assert struct.unpack_from('<iII', b, 4) == (3, 7, 8) and b[16:24] == b'contact\x00'
-    parsed = ct.parse_joint_state(b)
+    parsed = cdr.parse_joint_state(b)
     assert parsed['name'] == ['delta', 'v', 'z'] and parsed['position'] == [1.0, 2.0, 3.0]
     assert parsed['velocity'] == [] and parsed['effort'] == []
 

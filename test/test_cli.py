@@ -7,14 +7,14 @@ import pytest
 from contact_estimator import cli
 
 CONTRACT = {
-    'generate': 'contact_estimator.generate',
-    'train': 'contact_estimator.trainer_cli',
-    'study': 'contact_estimator.study_runner',
-    'replay': 'contact_estimator.replay_node',
-    'estimator': 'contact_estimator.estimator_node',
-    'record': 'contact_estimator.recorder_node',
+    'generate': 'contact_estimator.data.generate',
+    'train': 'contact_estimator.training.cli',
+    'study': 'contact_estimator.study.cli',
+    'replay': 'contact_estimator.ros.replay_node',
+    'estimator': 'contact_estimator.ros.estimator_node',
+    'record': 'contact_estimator.ros.recorder_node',
     'demo': 'contact_estimator.demo',
-    'bench': 'contact_estimator.bench',
+    'bench': 'contact_estimator.bench.runner',
 }
 
 

@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 from contact_estimator.config import load_yaml
-from contact_estimator.dataset import (ContactData, MaterialSeries, build_dataset, noise_scale,
-                                       synthetic_contact_data)
-from contact_estimator.materials import TRAIN, ZERO_SHOT, load_materials
+from contact_estimator.data.protocol import build_dataset
+from contact_estimator.data.series import ContactData, MaterialSeries
+from contact_estimator.data.synthetic import noise_scale, synthetic_contact_data
+from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, load_materials
 
 MATERIALS = load_materials()
 CFG = load_yaml('dataset')

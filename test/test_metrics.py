@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from contact_estimator import metrics
+from contact_estimator.study import metrics
 
 
 def test_mae_and_rms_hand_values():

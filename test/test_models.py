@@ -9,13 +9,17 @@ import numpy as np
 import pytest
 import torch
 
-from contact_estimator.contact_model import ContactModel, config_differences
-from contact_estimator.materials import load_materials, lookup
-from contact_estimator.networks import ContactNet, FourierTime, parse_omegas
-from contact_estimator.physics import PhysicsConfig, simulate
-from contact_estimator.residuals import (AdaptiveResidualWeights, central_difference, cone_penalty,
-                                         lugre_residuals)
-from contact_estimator.training import training_config
+from contact_estimator.models.contact_model import ContactModel, config_differences
+from contact_estimator.models.networks import ContactNet, FourierTime, parse_omegas
+from contact_estimator.models.residuals import (
+    AdaptiveResidualWeights,
+    central_difference,
+    cone_penalty,
+    lugre_residuals,
+)
+from contact_estimator.physics.lugre import PhysicsConfig, simulate
+from contact_estimator.physics.materials import load_materials, lookup
+from contact_estimator.training.config import training_config
 
 MATERIALS = load_materials()
 PHYS = PhysicsConfig.from_config()
@@ -193,7 +197,7 @@ def test_predict_shapes_forces_and_backends_agree():
 
 def test_state_nmae_hand_values():
     """Truth = prediction + known offsets: per-material MAE / std(truth), averaged over materials."""
-    from contact_estimator.dataset import Samples
+    from contact_estimator.data.protocol import Samples
     model = _untrained_model()
     mats = MATERIALS[:2]
     t = np.array([0.1, 0.2, 0.3, 0.4])

@@ -15,8 +15,7 @@ import pytest
 import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_nodes_replay_record import (output_of, read_rosbags, start, stop,  # noqa: E402
-                                      wait_exit, wait_for_text)
+from test_nodes_replay_record import output_of, read_rosbags, start, stop, wait_exit, wait_for_text  # noqa: E402
 
 TOPIC = '/contact/material_3/measured_state'
 
@@ -25,9 +24,11 @@ TOPIC = '/contact/material_3/measured_state'
 def tiny_model(tmp_path_factory):
     """A small data-only model trained here (seconds): 3 training materials + material_3 held out."""
     from contact_estimator.config import deep_update, load_yaml
-    from contact_estimator.dataset import build_dataset, synthetic_contact_data
-    from contact_estimator.materials import load_materials
-    from contact_estimator.training import train_model, training_config
+    from contact_estimator.data.protocol import build_dataset
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    from contact_estimator.physics.materials import load_materials
+    from contact_estimator.training.config import training_config
+    from contact_estimator.training.trainer import train_model
     mats = [m for m in load_materials() if m.name in ('material_1', 'material_2', 'material_3', 'material_4')]
     cfg = deep_update(load_yaml('dataset'), {'time': {'t_end': 2.0}})
     data = synthetic_contact_data(mats, cfg, noise_sigma=0.01, seed=1)
@@ -52,13 +53,14 @@ def diag_values(arr):
 
 
 def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
-    from contact_estimator.contact_model import ContactModel
-    from contact_estimator.estimator_node import file_sha256
-    from contact_estimator.materials import load_materials, lookup
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import Vector3Stamped, WrenchStamped
     from rclpy.serialization import deserialize_message
     from sensor_msgs.msg import JointState
+
+    from contact_estimator.models.contact_model import ContactModel
+    from contact_estimator.physics.materials import load_materials, lookup
+    from contact_estimator.ros.estimator_node import file_sha256
 
     bag = tmp_path / 'live_bag'
     est = start('estimator_node', 'contact_estimator',
@@ -139,8 +141,10 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
     # Record -> train -> estimate: the recorded bag reads as contact data again (streams intact,
     # descriptors caught), trains a model, and that model predicts.
     from contact_estimator.config import deep_update, load_yaml
-    from contact_estimator.dataset import ContactData, build_dataset
-    from contact_estimator.training import train_model, training_config
+    from contact_estimator.data.protocol import build_dataset
+    from contact_estimator.data.series import ContactData
+    from contact_estimator.training.config import training_config
+    from contact_estimator.training.trainer import train_model
     data = ContactData.from_bag(bag)
     assert sorted(m.name for m in data.materials) == ['material_1', 'material_3']
     series = data.get('material_3')
@@ -202,7 +206,7 @@ class Probe:
         return self.call(SetParametersAtomically, '/contact_estimator/set_parameters_atomically', req).result
 
     def send(self, stamp_ns, values, frame='contact', names=('delta', 'v', 'z')):
-        from contact_estimator.contact_messages import joint_state
+        from contact_estimator.ros.messages import joint_state
         msg = joint_state(stamp_ns, values, frame)
         msg.name = list(names)
         self.pub.publish(msg)
@@ -216,9 +220,10 @@ class Probe:
 
 
 def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tiny_model, rclpy_context):
-    from contact_estimator.contact_model import ContactModel
-    from contact_estimator.materials import Material
     from std_srvs.srv import Trigger
+
+    from contact_estimator.models.contact_model import ContactModel
+    from contact_estimator.physics.materials import Material
     missing = tmp_path / 'no_such_model.pt'
     corrupt = tmp_path / 'corrupt.pt'
     corrupt.write_bytes(b'this is not a checkpoint')

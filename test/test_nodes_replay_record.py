@@ -27,7 +27,7 @@ def write_params(path: Path, node: str, params: dict) -> Path:
 def start(module: str, node: str, params: dict, env, tmp_path: Path, tag: str, extra=()):
     pfile = write_params(tmp_path / f'{tag}.yaml', node, params)
     log = open(tmp_path / f'{tag}.log', 'w+')
-    proc = subprocess.Popen([PY, '-m', f'contact_estimator.{module}', '--ros-args', '--params-file',
+    proc = subprocess.Popen([PY, '-m', f'contact_estimator.ros.{module}', '--ros-args', '--params-file',
                              str(pfile), *extra], env=env, cwd=tmp_path, stdout=log,
                             stderr=subprocess.STDOUT)
     proc.log_path = tmp_path / f'{tag}.log'
@@ -176,11 +176,12 @@ def test_round_trip_real_cdr_test_bag(ros_env, real_bags_dir, tmp_path):
 
 def _project_contact_bag(path: Path, n: int = 120):
     """A split contact bag written by the project's BagWriter (2 files), with a latched descriptor."""
-    from contact_estimator.bag_records import latched_qos_profiles
-    from contact_estimator.bag_writer import BagWriter
-    from contact_estimator.contact_messages import descriptor_status, joint_state, wrench_stamped
-    from contact_estimator.materials import load_materials, lookup
     from rclpy.serialization import serialize_message
+
+    from contact_estimator.bags.metadata import latched_qos_profiles
+    from contact_estimator.bags.writer import BagWriter
+    from contact_estimator.physics.materials import load_materials, lookup
+    from contact_estimator.ros.messages import descriptor_status, joint_state, wrench_stamped
     mat = lookup(load_materials(), 'material_3')
     rng = np.random.default_rng(3)
     t0 = 1_700_000_000_000_000_000
@@ -210,10 +211,11 @@ def test_round_trip_project_split_bag(ros_env, tmp_path):
 
 def test_replay_skips_uninstalled_types_and_remaps(ros_env, tmp_path):
     """A topic whose type is not installed is skipped with a warning; remap renames a topic on the wire."""
-    from contact_estimator.bag_writer import BagWriter
-    from contact_estimator.msg_schemas import MessageSchema
-    from std_msgs.msg import String
     from rclpy.serialization import serialize_message
+    from std_msgs.msg import String
+
+    from contact_estimator.bags.schemas import MessageSchema
+    from contact_estimator.bags.writer import BagWriter
     source = tmp_path / 'odd_bag'
     fake = MessageSchema('no_such_pkg/msg/Thing', 'int32 x\n', 'RIHS01_' + '0' * 64)
     with BagWriter(source) as bag:
@@ -244,9 +246,10 @@ def test_replay_skips_uninstalled_types_and_remaps(ros_env, tmp_path):
 def test_recorder_sigterm_and_sigkill_mid_stream(ros_env, tmp_path):
     """SIGTERM mid-stream: a complete bag with every message received, none lost in between.
     SIGKILL mid-stream: BagReader recovers the file up to the last flushed chunk."""
-    from contact_estimator.bag_reader import BagReader
     from rclpy.serialization import deserialize_message
     from sensor_msgs.msg import JointState
+
+    from contact_estimator.bags.reader import BagReader
     topic = '/contact/material_3/measured_state'
     term_out, kill_out = tmp_path / 'term_bag', tmp_path / 'kill_bag'
     rec_term = start('recorder_node', 'contact_recorder',
@@ -303,18 +306,18 @@ def test_recorder_sigterm_and_sigkill_mid_stream(ros_env, tmp_path):
 def test_node_help_and_bad_parameters(ros_env, tmp_path):
     for module, name in (('replay_node', 'contact_replay'), ('estimator_node', 'contact_estimator'),
                          ('recorder_node', 'contact_recorder')):
-        proc = subprocess.run([PY, '-m', f'contact_estimator.{module}', '--help'], env=ros_env,
+        proc = subprocess.run([PY, '-m', f'contact_estimator.ros.{module}', '--help'], env=ros_env,
                               capture_output=True, text=True, timeout=60)
         assert proc.returncode == 0, proc.stderr
         assert f'ROS node "{name}"' in proc.stdout and 'qos_depth' in proc.stdout
-    proc = subprocess.run([PY, '-m', 'contact_estimator.replay_node', '--ros-args', '-p', 'rate:=-1.0'],
+    proc = subprocess.run([PY, '-m', 'contact_estimator.ros.replay_node', '--ros-args', '-p', 'rate:=-1.0'],
                           env=ros_env, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 1 and 'rate must be > 0' in proc.stderr and 'Traceback' not in proc.stderr
-    proc = subprocess.run([PY, '-m', 'contact_estimator.replay_node', '--ros-args', '-p',
+    proc = subprocess.run([PY, '-m', 'contact_estimator.ros.replay_node', '--ros-args', '-p',
                            'materials:=[no_such_material]'], env=ros_env, capture_output=True,
                           text=True, timeout=60)
     assert proc.returncode == 1 and "unknown material 'no_such_material'" in proc.stderr, proc.stderr
-    proc = subprocess.run([PY, '-m', 'contact_estimator.replay_node', '--ros-args', '-p', 'source:=bag',
+    proc = subprocess.run([PY, '-m', 'contact_estimator.ros.replay_node', '--ros-args', '-p', 'source:=bag',
                            '-p', f'bag_path:={tmp_path / "missing"}'], env=ros_env, capture_output=True,
                           text=True, timeout=60)
     assert proc.returncode == 1 and 'missing' in proc.stderr and 'Traceback' not in proc.stderr, proc.stderr
@@ -322,10 +325,11 @@ def test_node_help_and_bad_parameters(ros_env, tmp_path):
 
 def test_restamp_cdr_patches_only_the_header_stamp():
     """stamp_mode shift/now on raw bag data: the 8 stamp bytes after the CDR header, nothing else."""
-    from contact_estimator.contact_messages import joint_state
-    from contact_estimator.replay_node import read_cdr_stamp, restamp_cdr
     from rclpy.serialization import deserialize_message, serialize_message
     from sensor_msgs.msg import JointState
+
+    from contact_estimator.bags.cdr import read_cdr_stamp, restamp_cdr
+    from contact_estimator.ros.messages import joint_state
     data = serialize_message(joint_state(1_700_000_000_123_456_789, [1.0, -2.0, 3.5], 'contact'))
     assert read_cdr_stamp(data) == 1_700_000_000_123_456_789
     patched = restamp_cdr(data, 1_800_000_001_000_000_007)

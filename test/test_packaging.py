@@ -103,7 +103,7 @@ def test_colcon_build_install_tree(colcon_ws):
             assert dst.is_file(), f'{rel} not installed under {share}'
             assert dst.read_bytes() == src.read_bytes(), f'{dst} differs from {src}'
     site = prefix / 'lib' / f'python{sys.version_info.major}.{sys.version_info.minor}' / 'site-packages'
-    for module in ('__init__.py', 'cli.py', 'config.py', 'ros_env.py', 'physics.py'):
+    for module in ('__init__.py', 'cli.py', 'config.py', 'ros/ros_env.py', 'physics/lugre.py'):
         assert (site / PACKAGE / module).is_file(), f'{module} not installed into {site}'
     # Every module of the source package is installed (a sub-folder without __init__.py is not).
     sources = (colcon_ws / 'source_modules.txt').read_text().split()

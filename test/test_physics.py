@@ -5,13 +5,23 @@
 """
 import numpy as np
 import pytest
+from oracles import (
+    damping_regime,
+    forcing_value,
+    linear_response,
+    max_rel_error,
+    torchode_reference,
+)
 
-from contact_estimator.materials import TRAIN, ZERO_SHOT, Material, load_materials
-from contact_estimator.ode_solver import solve_tsit5
-from contact_estimator.physics import (PhysicsConfig, cone_margin, cone_violation,
-                                       contact_forces, simulate)
-from oracles import (damping_regime, forcing_value, linear_response, max_rel_error,
-                     torchode_reference)
+from contact_estimator.physics.lugre import (
+    PhysicsConfig,
+    cone_margin,
+    cone_violation,
+    contact_forces,
+    simulate,
+)
+from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, Material, load_materials
+from contact_estimator.physics.ode_solver import solve_tsit5
 
 MATERIALS = load_materials()
 

@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 import yaml
 
-from contact_estimator import study_runner
+from contact_estimator import study
 from contact_estimator.config import load_yaml
-from contact_estimator.dataset import build_dataset, synthetic_contact_data
-from contact_estimator.materials import load_materials
-from contact_estimator.physics import cone_violation
-from contact_estimator.study_report import TABLE_TITLES
+from contact_estimator.data.protocol import build_dataset
+from contact_estimator.data.synthetic import synthetic_contact_data
+from contact_estimator.physics.lugre import cone_violation
+from contact_estimator.physics.materials import load_materials
+from contact_estimator.study.report import TABLE_TITLES
 
 STATE_METRICS = ('mae_delta', 'mae_v', 'mae_f_n', 'mae_f_t', 'rms_r1', 'rms_r2', 'rms_r3',
                  'rms_residual', 'violation_rate', 'violation_rate_truth', 'nmae_delta',
@@ -22,7 +23,7 @@ UDE_METRICS = ('ude_c_n_hat', 'ude_rel_err', 'ude_b', 'ude_c', 'ude_cv_g', 'ude_
 @pytest.fixture(scope='module')
 def quick_study(tmp_path_factory):
     out = tmp_path_factory.mktemp('study') / 'quick'
-    rc = study_runner.main(['--quick', '--workers', '2', '--no-progress', '--out', str(out)])
+    rc = study.main(['--quick', '--workers', '2', '--no-progress', '--out', str(out)])
     assert rc == 0
     return out
 
@@ -33,8 +34,8 @@ def _records(results, cell):
 
 def test_quick_study_covers_every_cell_of_its_grid(quick_study):
     results = json.loads((quick_study / 'results.json').read_text())
-    cfg = study_runner.load_study_config(quick=True)
-    cells = study_runner.expand_cells(cfg)
+    cfg = study.load_study_config(quick=True)
+    cells = study.expand_cells(cfg)
     assert len(cells) >= 7 and {c['method'] for c in cells} == {'data', 'pinn', 'pinn_penalty', 'ude'}
     assert {c['scope'] for c in cells} == {'interp', 'extrap'}
     assert results['failures'] == {}
@@ -66,7 +67,7 @@ def test_quick_study_covers_every_cell_of_its_grid(quick_study):
 def test_truth_floor_matches_an_independent_recount(quick_study):
     """violation_rate_truth of a cell == the cone rule applied to the exact forces of its test split."""
     results = json.loads((quick_study / 'results.json').read_text())
-    cell = next(c for c in study_runner.expand_cells(study_runner.load_study_config(quick=True))
+    cell = next(c for c in study.expand_cells(study.load_study_config(quick=True))
                 if c['method'] == 'data' and c['scope'] == 'interp')
     mats = load_materials()
     ds = build_dataset(synthetic_contact_data(mats), cell['density'], cell['noise'], cell['scope'],
@@ -105,19 +106,19 @@ def test_report_has_every_table_verdict_and_figures(quick_study):
 def test_resume_skips_done_cells_and_reruns_only_missing_ones(quick_study):
     path = quick_study / 'results.json'
     before = json.loads(path.read_text())
-    cfg = study_runner.load_study_config(quick=True)
-    summary = study_runner.run_study(cfg, quick_study, workers=2, progress=False,
+    cfg = study.load_study_config(quick=True)
+    summary = study.run_study(cfg, quick_study, workers=2, progress=False,
                                      make_report=False, log=lambda *a: None)
     assert summary['ran'] == 0 and summary['skipped'] == summary['cells']
     assert json.loads(path.read_text())['records'] == before['records']
     # drop one finished cell: the rerun trains exactly that cell and leaves the others untouched
-    victim = next(c for c in study_runner.expand_cells(cfg) if c['method'] == 'data'
+    victim = next(c for c in study.expand_cells(cfg) if c['method'] == 'data'
                   and c['scope'] == 'extrap')['id']
     trimmed = dict(before)
     trimmed['cells'] = {k: v for k, v in before['cells'].items() if k != victim}
     trimmed['records'] = [r for r in before['records'] if r['cell'] != victim]
     path.write_text(json.dumps(trimmed))
-    summary = study_runner.run_study(cfg, quick_study, workers=1, progress=False,
+    summary = study.run_study(cfg, quick_study, workers=1, progress=False,
                                      make_report=False, log=lambda *a: None)
     assert summary['ran'] == 1 and summary['ok'] == 1 and summary['skipped'] == summary['cells'] - 1
     after = json.loads(path.read_text())
@@ -129,18 +130,18 @@ def test_resume_skips_done_cells_and_reruns_only_missing_ones(quick_study):
 
 
 def test_config_hash_ignores_the_grid_but_not_training(tmp_path):
-    cfg = study_runner.load_study_config(quick=True)
+    cfg = study.load_study_config(quick=True)
     mats = load_materials()
     dcfg = load_yaml('dataset')
-    tcfg = study_runner.resolve_training_config(cfg['training'])
+    tcfg = study.resolve_training_config(cfg['training'])
     from contact_estimator.config import config_hash
-    h0 = config_hash(study_runner.hash_basis(cfg, tcfg, dcfg, mats))
+    h0 = config_hash(study.hash_basis(cfg, tcfg, dcfg, mats))
     bigger = dict(cfg, grid=dict(cfg['grid'], seeds=[0, 1, 2]))
-    assert config_hash(study_runner.hash_basis(bigger, tcfg, dcfg, mats)) == h0
-    assert len(study_runner.expand_cells(bigger)) == 3 * len(study_runner.expand_cells(cfg))
-    tcfg2 = study_runner.resolve_training_config({'preset': 'quick',
+    assert config_hash(study.hash_basis(bigger, tcfg, dcfg, mats)) == h0
+    assert len(study.expand_cells(bigger)) == 3 * len(study.expand_cells(cfg))
+    tcfg2 = study.resolve_training_config({'preset': 'quick',
                                                   'overrides': {'runtime': {'threads': 2}}})
-    assert config_hash(study_runner.hash_basis(cfg, tcfg2, dcfg, mats)) != h0
+    assert config_hash(study.hash_basis(cfg, tcfg2, dcfg, mats)) != h0
 
 
 def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
@@ -148,9 +149,9 @@ def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
     cfg['grid']['methods'] = ['data', 'transformer']
     path = tmp_path / 'bad.yaml'
     path.write_text(yaml.safe_dump(cfg))
-    assert study_runner.main(['--config', str(path), '--out', str(tmp_path / 'o')]) == 2
+    assert study.main(['--config', str(path), '--out', str(tmp_path / 'o')]) == 2
     assert 'transformer' in capsys.readouterr().err
-    assert study_runner.main(['--report-only', '--out', str(tmp_path / 'nothing')]) == 2
+    assert study.main(['--report-only', '--out', str(tmp_path / 'nothing')]) == 2
 
 
 # ----------------------------------------------------------------------------- verdict logic
@@ -188,7 +189,9 @@ def _grid(values):
 
 
 def test_verdicts_follow_the_measured_numbers():
-    from contact_estimator.study_report import Results, build_report, verdicts
+    from contact_estimator.study.report import build_report
+    from contact_estimator.study.results import Results
+    from contact_estimator.study.verdicts import verdicts
     paper_like = _grid({('dense', 'interp'): {'data': 1.0, 'pinn': 0.95, 'pinn_penalty': 0.97},
                         ('sparse', 'interp'): {'data': 2.0, 'pinn': 1.4, 'pinn_penalty': 1.45},
                         ('dense', 'extrap'): {'data': 3.0, 'pinn': 3.0, 'pinn_penalty': 3.05},
@@ -219,7 +222,8 @@ def test_verdicts_follow_the_measured_numbers():
 
 
 def test_dense_collocation_evidence_turns_a_refutation_into_partly():
-    from contact_estimator.study_report import Results, verdicts
+    from contact_estimator.study.results import Results
+    from contact_estimator.study.verdicts import verdicts
     mae = _grid({('dense', 'interp'): {'data': 1.0, 'pinn': 0.5, 'pinn_penalty': 0.5},
                  ('sparse', 'interp'): {'data': 2.0, 'pinn': 2.2, 'pinn_penalty': 2.2},
                  ('dense', 'extrap'): {'data': 3.0, 'pinn': 3.0, 'pinn_penalty': 3.0},
@@ -238,7 +242,8 @@ def test_dense_collocation_evidence_turns_a_refutation_into_partly():
 
 
 def test_fit_diagnostics_flag_one_failed_seed_that_the_mean_hides():
-    from contact_estimator.study_report import Results, diagnostics
+    from contact_estimator.study.results import Results
+    from contact_estimator.study.verdicts import diagnostics
     mae = _grid({(d, s): {'data': 1.0, 'pinn': 1.0, 'pinn_penalty': 1.0}
                  for d in ('dense', 'sparse') for s in ('interp', 'extrap')})
     res = _synthetic_results(mae, {}, 0.0, {'train': 0.05, 'zero_shot': 0.05})
@@ -256,13 +261,13 @@ def test_fit_diagnostics_flag_one_failed_seed_that_the_mean_hides():
 
 
 def test_variant_study_extends_the_default_config():
-    cfg = study_runner.load_study_config('study_physics_weight10')
-    base = study_runner.load_study_config()
+    cfg = study.load_study_config('study_physics_weight10')
+    base = study.load_study_config()
     assert cfg['grid']['scopes'] == ['interp'] and cfg['grid']['methods'] == ['data', 'pinn']
     assert cfg['training']['overrides']['loss']['physics']['weight'] == 10.0
     assert cfg['evaluation'] == base['evaluation'] and cfg['verdict'] == base['verdict']
     assert 'extends' not in cfg and cfg['quick'] is False
-    tcfg = study_runner.resolve_training_config(cfg['training'])
+    tcfg = study.resolve_training_config(cfg['training'])
     assert tcfg['loss']['physics']['weight'] == 10.0
-    assert study_runner.study_hash(cfg)[0] != study_runner.study_hash(base)[0]
-    assert len(study_runner.expand_cells(cfg)) == 2 * 2 * 2 * 3
+    assert study.study_hash(cfg)[0] != study.study_hash(base)[0]
+    assert len(study.expand_cells(cfg)) == 2 * 2 * 2 * 3

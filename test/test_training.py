@@ -9,12 +9,15 @@ import numpy as np
 import pytest
 
 from contact_estimator.config import deep_update, load_yaml
-from contact_estimator.contact_model import ContactModel
-from contact_estimator.contact_topics import write_contact_bag
-from contact_estimator.dataset import ContactData, build_dataset, synthetic_contact_data
-from contact_estimator.materials import load_materials
-from contact_estimator.trainer_cli import main as trainer_main
-from contact_estimator.training import train_model, training_config
+from contact_estimator.data.contact_bag import write_contact_bag
+from contact_estimator.data.protocol import build_dataset
+from contact_estimator.data.series import ContactData
+from contact_estimator.data.synthetic import synthetic_contact_data
+from contact_estimator.models.contact_model import ContactModel
+from contact_estimator.physics.materials import load_materials
+from contact_estimator.training.cli import main as trainer_main
+from contact_estimator.training.config import training_config
+from contact_estimator.training.trainer import train_model
 
 NAMES = ('material_1', 'material_4', 'material_7', 'material_3')
 
@@ -152,7 +155,7 @@ def test_cli_bad_input(tmp_path, real_bags_dir, capsys):
     assert 'KEY=VALUE' in capsys.readouterr().err
     with pytest.raises(SystemExit):
         trainer_main(['--synthetic', '--method', 'nope', '--out', 'x.pt'])
-    from contact_estimator.trainer_cli import strip_ros_args
+    from contact_estimator.training.cli import strip_ros_args
     assert strip_ros_args(['--seed', '1', '--ros-args', '-p', 'a:=1', '--', '--out', 'y']) == \
         ['--seed', '1', '--out', 'y']
     assert not (tmp_path / 'x.pt').exists()
@@ -160,8 +163,8 @@ def test_cli_bad_input(tmp_path, real_bags_dir, capsys):
 
 def _bag_with_nan(path, data):
     """A recorder-style bag (measured_state/applied_force/descriptor) with one NaN sample."""
-    from contact_estimator import contact_topics as ct
-    from contact_estimator.bag_writer import BagWriter
+    from contact_estimator.bags.writer import BagWriter
+    from contact_estimator.data import contact_bag as ct
     onset = 10**15
     with BagWriter(path) as w:
         for s in data.series:
@@ -182,7 +185,7 @@ def _bag_with_nan(path, data):
 
 def test_cli_nan_samples_fail_or_are_dropped_and_counted(small, tmp_path, capsys):
     data, dcfg = small
-    from contact_estimator.dataset import ContactData as CD
+    from contact_estimator.data.series import ContactData as CD
     two = CD([data.get('material_1'), data.get('material_3')], data.source)
     bag = _bag_with_nan(tmp_path / 'nan_bag', two)
     out = tmp_path / 'm.pt'
@@ -223,18 +226,20 @@ def test_minibatch_training_deterministic_and_covers_dense_collocation(small):
 
 @pytest.mark.parametrize('collocation', ['paper', 'dense'])
 def test_stencil_plan_gives_the_same_objective_with_fewer_evaluations(small, collocation):
-    """The deduplicated evaluation (_StencilPlan) against the plain one: 3 evaluations per
+    """The deduplicated evaluation (StencilPlan) against the plain one: 3 evaluations per
     collocation row (t - dt, t, t + dt) plus one per training row, an independent code path."""
     import torch
-    from contact_estimator.networks import ContactNet
-    from contact_estimator.training import _Objective, _Problem, _StencilPlan
+
+    from contact_estimator.models.networks import ContactNet
+    from contact_estimator.training.batches import StencilPlan
+    from contact_estimator.training.objective import Objective, Problem
     data, dcfg = small
     ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
     cfg = training_config('quick')
     torch.manual_seed(0)
-    prob = _Problem(ds, 'pinn_penalty', cfg, collocation)
+    prob = Problem(ds, 'pinn_penalty', cfg, collocation)
     net = ContactNet(cfg['architecture'])
-    dedup, plain = _Objective(net, prob, 'pinn_penalty', cfg), _Objective(net, prob, 'pinn_penalty', cfg)
+    dedup, plain = Objective(net, prob, 'pinn_penalty', cfg), Objective(net, prob, 'pinn_penalty', cfg)
     plain.dedup = False
     a, b = dedup.terms(True, True), plain.terms(True, True)
     assert set(a) == set(b)
@@ -258,17 +263,17 @@ def test_stencil_plan_gives_the_same_objective_with_fewer_evaluations(small, col
     # off-grid stamps: no plan (the caller falls back to the plain evaluation)
     off = prob.coll.take(torch.arange(len(prob.coll)))
     off.tick = None
-    assert _StencilPlan.build(off, None, prob.dt) is None
+    assert StencilPlan.build(off, None, prob.dt) is None
 
 
 @pytest.mark.parametrize('collocation', ['paper', 'dense'])
 def test_block_batches_cover_every_row_once_per_epoch(small, collocation):
-    import torch
-    from contact_estimator.training import _Batches, _Problem
+    from contact_estimator.training.batches import Batches
+    from contact_estimator.training.objective import Problem
     data, dcfg = small
     ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
-    prob = _Problem(ds, 'pinn', training_config('quick'), collocation)
-    batches = _Batches(prob, 100, seed=3, mode='blocks', block_length=8)
+    prob = Problem(ds, 'pinn', training_config('quick'), collocation)
+    batches = Batches(prob, 100, seed=3, mode='blocks', block_length=8)
     assert batches.mode == 'blocks' and batches.n == int(np.ceil(len(prob.train) / 100))
     seen_train, seen_coll, n = [], [], 0
     for tr, c in batches.epoch():
@@ -284,8 +289,8 @@ def test_block_batches_cover_every_row_once_per_epoch(small, collocation):
     assert sorted(seen_train) == sorted(all_train)
     assert sorted(seen_coll) == sorted(all_coll)
     # min_batches: small data gets at least that many optimiser steps per epoch
-    few = _Batches(prob, 10 ** 6, seed=3, min_batches=4)
-    assert _Batches(prob, None, seed=3, min_batches=4).full     # null batch size: full batch
+    few = Batches(prob, 10 ** 6, seed=3, min_batches=4)
+    assert Batches(prob, None, seed=3, min_batches=4).full     # null batch size: full batch
     assert not few.full and few.n == 4 and len(list(few.epoch())) == 4
     with pytest.raises(ValueError, match='batching mode'):
-        _Batches(prob, 100, seed=3, mode='shuffled')
+        Batches(prob, 100, seed=3, mode='shuffled')

@@ -1,0 +1,1 @@
+"""Benchmarks: one module per area (`run(quick=False) -> dict`), run by `bench.runner`."""

@@ -1,1 +1,0 @@
-"""Benchmark areas: each module exposes run(quick: bool = False) -> dict (see contact_estimator.bench)."""

@@ -1,0 +1,357 @@
+"""The contact stream as ROS 2 topics, and ContactData <-> rosbag2 MCAP bag (ROS-free).
+
+Topics, one namespace per material (standard common_interfaces types):
+
+| topic                                 | type                            | content                                   |
+|---------------------------------------|---------------------------------|-------------------------------------------|
+| /contact/<material>/measured_state    | sensor_msgs/msg/JointState      | name=[delta, v, z], position=[δ, v, z] (measured, noisy) |
+| /contact/<material>/true_state        | sensor_msgs/msg/JointState      | same layout, ground truth (synthetic only) |
+| /contact/<material>/applied_force     | geometry_msgs/msg/WrenchStamped | wrench.force.z = F_ext [N]                |
+| /contact/<material>/true_wrench       | geometry_msgs/msg/WrenchStamped | force.z = F_n = kδ, force.x = F_t = σ0 z [N] (ground truth) |
+| /contact/<material>/descriptor        | diagnostic_msgs/msg/DiagnosticStatus | name=<material>, values k, c_n, sigma0, mu, v_s, split, id (one message per material, at the start) |
+
+Header stamps are the sample times: stamp = onset + t, frame_id ``contact``. The descriptor is
+offered reliable + transient_local (depth 1), the streams reliable + volatile (depth 10).
+
+Reading (`read_contact_bag`) accepts any bag with these topic names: the ones `write_contact_bag`
+writes (``contact-estimator generate``) and the ones the recorder node writes (possibly only
+measured_state + applied_force + descriptor, of one material, with arbitrary stamps). Per material,
+measured_state, applied_force and descriptor are required; true_state is used when it covers the
+samples. Times are t = stamp − stamp of the first kept measured sample.
+
+Sample policy (documented choice):
+- measured_state and applied_force samples are paired by identical header stamps; samples present
+  on only one of the two topics are dropped, logged and counted (source['dropped']) in every mode
+  (a live recording can miss the first message of a topic);
+- NaN/Inf values, duplicate stamps and stamps going backwards (in bag order) are errors by
+  default (``on_invalid='raise'``: ValueError naming topic, count and first stamp); with
+  ``on_invalid='drop'`` those samples are dropped, logged and counted instead;
+- JointState samples are matched by joint name (any order); a message without names is read in
+  the documented order (delta, v, z) when it holds exactly three positions;
+- true_state is used only when it covers every kept sample (else ignored, with a note).
+"""
+import hashlib
+import json
+import logging
+from pathlib import Path
+from typing import Dict, Iterable, List, Optional, Sequence, Tuple
+
+import numpy as np
+
+from contact_estimator.bags.cdr import (
+    FixedLayoutEncoder,
+    decode_joint_states,
+    decode_wrenches,
+    parse_joint_state,
+    parse_wrench_stamped,
+)
+from contact_estimator.bags.reader import BagReader
+from contact_estimator.bags.writer import BagWriter
+from contact_estimator.data.series import ContactData, MaterialSeries
+from contact_estimator.data.topics import (
+    CUSTOM_PREFIX,
+    DEFAULT_ONSET_NS,
+    KINDS,
+    NAMESPACE,
+    REQUIRED_KINDS,
+    descriptor_msg,
+    joint_state_msg,
+    material_from_descriptor,
+    parse_topic,
+    qos_for,
+    topic_name,
+    wrench_msg,
+)
+from contact_estimator.physics.lugre import STATE_NAMES
+
+LOG = logging.getLogger(__name__)
+
+
+ON_INVALID = ('raise', 'drop')
+
+
+def joint_state_encoder(encode, names=STATE_NAMES) -> FixedLayoutEncoder:
+    """FixedLayoutEncoder (stamp_ns, values) for JointState name=`names` from an mcap_ros2
+    encoder (e.g. BagWriter.encoder(topic))."""
+    return FixedLayoutEncoder(encode, joint_state_msg(0, [1.0] * len(names), names),
+                              parse_joint_state, 'position')
+
+
+def wrench_encoder(encode) -> FixedLayoutEncoder:
+    """FixedLayoutEncoder (stamp_ns, (fx, fy, fz, tx, ty, tz)) for WrenchStamped."""
+    return FixedLayoutEncoder(encode, wrench_msg(0, 1.0, 1.0), parse_wrench_stamped, 'wrench')
+
+
+# --- writing ---------------------------------------------------------------------------------------
+def write_contact_bag(path, data: ContactData, qos: Optional[Dict[str, List[dict]]] = None,
+                      onset_ns: int = DEFAULT_ONSET_NS, include_truth: bool = True,
+                      overwrite: bool = False, custom_data: Optional[Dict[str, str]] = None,
+                      **writer_kwargs) -> Path:
+    """Write `data` as a rosbag2 MCAP bag (directory, or bare file if `path` ends in .mcap).
+
+    qos: {kind: offered QoS profiles} overrides (kinds as in KINDS). include_truth: also write
+    true_state/true_wrench (when the series has a ground truth). Dataset information (the data's
+    source: noise sigma/mode/seed, solver stats, material order) goes into metadata custom_data
+    under 'contact_estimator/*' (JSON strings). Returns the bag path.
+    """
+    data.validate()
+    if not data.series:
+        raise ValueError('contact data holds no material series: nothing to write')
+    qos = dict(qos or {})
+    bad = [k for k in qos if k not in KINDS]
+    if bad:
+        raise ValueError(f'qos overrides for unknown kinds {bad}; expected some of {list(KINDS)}')
+    custom = {CUSTOM_PREFIX + 'format': '1',
+              CUSTOM_PREFIX + 'materials': json.dumps([m.name for m in data.materials]),
+              CUSTOM_PREFIX + 'source': json.dumps(data.source, sort_keys=True, default=str)}
+    if 'noise' in data.source:
+        custom[CUSTOM_PREFIX + 'noise'] = json.dumps(data.source['noise'], sort_keys=True)
+    custom.update(custom_data or {})
+    events = []   # (stamp, material index, sample index)
+    stamps = []
+    for mi, s in enumerate(data.series):
+        if len(s.t) and s.t[0] < 0:
+            raise ValueError(f'{s.material.name}: sample times must be >= 0 (t[0]={s.t[0]})')
+        st = int(onset_ns) + np.round(np.asarray(s.t, np.float64) * 1e9).astype(np.int64)
+        if np.any(np.diff(st) <= 0):
+            raise ValueError(f'{s.material.name}: sample times collide at ns resolution')
+        stamps.append(st)
+        events.append(np.stack([st, np.full(len(st), mi), np.arange(len(st))], axis=1))
+    order = np.concatenate(events) if events else np.zeros((0, 3), np.int64)
+    order = order[np.argsort(order[:, 0], kind='stable')]
+    with BagWriter(path, overwrite=overwrite, custom_data=custom, **writer_kwargs) as bag:
+        for s in data.series:
+            name = s.material.name
+            for kind in KINDS:
+                if kind in ('true_state', 'true_wrench') and (not include_truth
+                                                              or s.true_state is None):
+                    continue
+                bag.add_topic(topic_name(name, kind), KINDS[kind], qos.get(kind, qos_for(kind)))
+        t0 = int(order[0, 0]) if len(order) else int(onset_ns)
+        for s in data.series:
+            bag.write(topic_name(s.material.name, 'descriptor'), descriptor_msg(s.material), t0)
+        topics = [{kind: topic_name(s.material.name, kind) for kind in KINDS} for s in data.series]
+        forces = []
+        for s in data.series:
+            if include_truth and s.true_state is not None:
+                forces.append((s.material.k * s.true_state[:, 0],
+                               s.material.sigma0 * s.true_state[:, 2]))
+            else:
+                forces.append(None)
+        first = topics[0]
+        enc_js = joint_state_encoder(bag.encoder(first['measured_state']))
+        enc_w = wrench_encoder(bag.encoder(first['applied_force']))
+        rows = []
+        for mi, s in enumerate(data.series):
+            zeros = np.zeros(len(s.t))
+            applied = np.stack([zeros, zeros, s.f_ext, zeros, zeros, zeros], axis=1)
+            truth = None
+            if forces[mi] is not None:
+                truth = (s.true_state.tolist(),
+                         np.stack([forces[mi][1], zeros, forces[mi][0], zeros, zeros, zeros],
+                                  axis=1).tolist())
+            rows.append((s.measured.tolist(), applied.tolist(), truth))
+        write = bag.write_raw
+        for stamp, mi, i in order.tolist():
+            tp = topics[mi]
+            measured, applied, truth = rows[mi]
+            write(tp['measured_state'], enc_js(stamp, measured[i]), stamp)
+            write(tp['applied_force'], enc_w(stamp, applied[i]), stamp)
+            if truth is not None:
+                write(tp['true_state'], enc_js(stamp, truth[0][i]), stamp)
+                write(tp['true_wrench'], enc_w(stamp, truth[1][i]), stamp)
+    return Path(path)
+
+
+# --- reading ---------------------------------------------------------------------------------------
+def contact_layout(topics) -> Dict[str, Dict[str, object]]:
+    """{material: {kind: TopicInfo}} of the contact topics among `topics` (name -> TopicInfo)."""
+    out: Dict[str, Dict[str, object]] = {}
+    for name, info in topics.items():
+        parsed = parse_topic(name)
+        if parsed:
+            out.setdefault(parsed[0], {})[parsed[1]] = info
+    return out
+
+
+def _missing_error(bag: BagReader) -> ValueError:
+    found = ', '.join(f'{n} [{t.type}]' for n, t in sorted(bag.topics.items())) or 'none'
+    need = ', '.join(f'{NAMESPACE}/<material>/{k} [{KINDS[k]}]' for k in REQUIRED_KINDS)
+    return ValueError(f'bag {bag.path} holds no contact stream: missing topics {need} '
+                      f'(topics in the bag: {found})')
+
+
+class _Drops:
+    def __init__(self, on_invalid: str):
+        self.on_invalid = on_invalid
+        self.counts: Dict[str, Dict[str, int]] = {}
+
+    def handle(self, material: str, topic: str, reason: str, bad: np.ndarray, stamps,
+               always_drop: bool = False) -> None:
+        n = int(np.sum(bad))
+        if not n:
+            return
+        first = int(np.asarray(stamps)[np.flatnonzero(bad)[0]])
+        text = (f'{topic}: {n} sample(s) with {reason} (first at stamp {first // 10**9}.'
+                f'{first % 10**9:09d})')
+        if self.on_invalid == 'raise' and not always_drop:
+            raise ValueError(text)
+        LOG.warning('%s: dropped', text)
+        self.counts.setdefault(material, {})
+        self.counts[material][reason] = self.counts[material].get(reason, 0) + n
+
+
+def _order_bad(stamps: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """(duplicate, backwards) masks over stamps in bag order (first occurrence kept)."""
+    n = len(stamps)
+    dup = np.zeros(n, bool)
+    back = np.zeros(n, bool)
+    if n:
+        running = np.maximum.accumulate(stamps)
+        prev_max = np.concatenate([[np.iinfo(np.int64).min], running[:-1]])
+        dup_or_back = stamps <= prev_max
+        _, first_idx = np.unique(stamps, return_index=True)
+        seen_before = np.ones(n, bool)
+        seen_before[first_idx] = False
+        dup = dup_or_back & seen_before
+        back = dup_or_back & ~seen_before
+    return dup, back
+
+
+def _clean(material, topic, stamps, values, drops: _Drops):
+    finite = np.all(np.isfinite(values), axis=1)
+    drops.handle(material, topic, 'NaN/Inf values', ~finite, stamps)
+    dup, back = _order_bad(stamps)
+    drops.handle(material, topic, 'duplicate stamps', dup, stamps)
+    drops.handle(material, topic, 'stamps going backwards', back & ~dup, stamps)
+    keep = finite & ~dup & ~back
+    return stamps[keep], values[keep]
+
+
+def _sha256_files(paths: Sequence[Path]) -> Tuple[str, List[dict]]:
+    total = hashlib.sha256()
+    files = []
+    for p in paths:
+        h = hashlib.sha256()
+        with open(p, 'rb') as f:
+            for block in iter(lambda: f.read(1 << 20), b''):
+                h.update(block)
+                total.update(block)
+        files.append({'name': p.name, 'sha256': h.hexdigest(), 'size': p.stat().st_size})
+    return total.hexdigest(), files
+
+
+def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
+                     on_invalid: str = 'raise') -> ContactData:
+    """ContactData from a bag holding /contact/<material>/... topics (see module docstring).
+
+    materials: names to read (default: every material with a contact stream in the bag).
+    on_invalid: 'raise' (default) or 'drop' for NaN/Inf samples and duplicate/backwards stamps.
+    source: kind 'bag', path, sha256 (of the MCAP files' bytes in order), files, noise/dataset
+    info when the bag carries it (custom_data), dropped-sample counts, reader notes.
+    """
+    if on_invalid not in ON_INVALID:
+        raise ValueError(f'on_invalid must be one of {ON_INVALID}, got {on_invalid!r}')
+    bag = BagReader(path)
+    layout = contact_layout(bag.topics)
+    streams = {m: kinds for m, kinds in layout.items() if 'measured_state' in kinds
+               or 'applied_force' in kinds}
+    if not streams:
+        raise _missing_error(bag)
+    if materials is not None:
+        wanted = list(materials)
+        unknown = [m for m in wanted if m not in streams]
+        if unknown:
+            raise ValueError(f'bag {bag.path} holds no contact stream for materials {unknown}; '
+                             f'it has {sorted(streams)}')
+        streams = {m: streams[m] for m in wanted}
+    for mat, kinds in streams.items():
+        missing = [topic_name(mat, k) for k in REQUIRED_KINDS if k not in kinds]
+        if 'descriptor' in kinds and kinds['descriptor'].count == 0:
+            missing.append(topic_name(mat, 'descriptor') + ' (no message)')
+        if missing:
+            what = 'descriptor' if all('descriptor' in x for x in missing) else 'topics'
+            raise ValueError(f'bag {bag.path}: material {mat!r} lacks its {what}: missing '
+                             f'{", ".join(missing)}')
+        for kind, info in kinds.items():
+            if info.type != KINDS[kind]:
+                raise ValueError(f'bag {bag.path}: topic {info.name} has type {info.type}, '
+                                 f'expected {KINDS[kind]}')
+    wanted_topics = [topic_name(m, k) for m, kinds in streams.items() for k in kinds
+                     if k in ('measured_state', 'applied_force', 'true_state', 'descriptor')]
+    raw: Dict[str, List[bytes]] = {t: [] for t in wanted_topics}
+    for msg in bag.messages(wanted_topics):
+        raw[msg.topic].append(msg.data)
+
+    custom = bag.custom_data
+    order = list(streams)
+    if CUSTOM_PREFIX + 'materials' in custom:
+        try:
+            listed = json.loads(custom[CUSTOM_PREFIX + 'materials'])
+            order = [m for m in listed if m in streams] + [m for m in streams if m not in listed]
+        except (ValueError, TypeError):
+            pass
+    drops = _Drops(on_invalid)
+    series = []
+    onsets = {}
+    notes = list(bag.notes)
+    for mat in order:
+        kinds = streams[mat]
+        dtopic = topic_name(mat, 'descriptor')
+        decoder = bag.decoder(dtopic)
+        descs = [material_from_descriptor(decoder(d), dtopic) for d in raw[dtopic]]
+        material = descs[0]
+        if material.name != mat:
+            raise ValueError(f'{dtopic}: descriptor names material {material.name!r}, '
+                             f'not {mat!r}')
+        if any(d != material for d in descs[1:]):
+            raise ValueError(f'{dtopic}: conflicting descriptor messages for material {mat!r}')
+        mtopic, ftopic = topic_name(mat, 'measured_state'), topic_name(mat, 'applied_force')
+        ms, mv = decode_joint_states(raw[mtopic], STATE_NAMES, mtopic)
+        fs, fforce, _ = decode_wrenches(raw[ftopic], ftopic)
+        ms, mv = _clean(mat, mtopic, ms, mv, drops)
+        fs, fz = _clean(mat, ftopic, fs, fforce[:, 2:3], drops)
+        common, mi, fi = np.intersect1d(ms, fs, assume_unique=True, return_indices=True)
+        um = np.ones(len(ms), bool)
+        um[mi] = False
+        uf = np.ones(len(fs), bool)
+        uf[fi] = False
+        drops.handle(mat, mtopic, 'no applied_force sample at the same stamp', um, ms,
+                     always_drop=True)
+        drops.handle(mat, ftopic, 'no measured_state sample at the same stamp', uf, fs,
+                     always_drop=True)
+        if len(common) == 0:
+            raise ValueError(f'bag {bag.path}: material {mat!r} has no measured_state sample '
+                             'with an applied_force sample of the same stamp')
+        measured, f_ext = mv[mi], fz[fi, 0]
+        true_state = None
+        ttopic = topic_name(mat, 'true_state')
+        if raw.get(ttopic):
+            ts, tv = decode_joint_states(raw[ttopic], STATE_NAMES, ttopic)
+            ts, tv = _clean(mat, ttopic, ts, tv, drops)
+            _, ci, ti = np.intersect1d(common, ts, assume_unique=True, return_indices=True)
+            if len(ci) == len(common):
+                true_state = tv[ti]
+            else:
+                notes.append(f'{ttopic}: covers {len(ci)} of {len(common)} samples: ignored')
+                LOG.warning('%s', notes[-1])
+        onsets[mat] = int(common[0])
+        t = (common - common[0]).astype(np.float64) / 1e9
+        s = MaterialSeries(material, t, np.ascontiguousarray(measured), np.ascontiguousarray(f_ext),
+                           None if true_state is None else np.ascontiguousarray(true_state))
+        s.validate()
+        series.append(s)
+    sha, files = _sha256_files(bag.file_paths)
+    source = {'kind': 'bag', 'path': str(Path(path).resolve()), 'sha256': sha, 'files': files,
+              'onset_ns': onsets,
+              'recovered': bag.recovered, 'notes': notes, 'dropped': drops.counts,
+              'on_invalid': on_invalid, 'library': bag.library,
+              'ros_distro': bag.metadata.ros_distro if bag.metadata else None}
+    for key, label in (('noise', 'noise'), ('source', 'dataset')):
+        text = custom.get(CUSTOM_PREFIX + key)
+        if text:
+            try:
+                source[label] = json.loads(text)
+            except ValueError:
+                source[label] = text
+    return ContactData(series, source)

@@ -1,0 +1,372 @@
+"""A trained contact model: prediction API, self-describing checkpoints, UDE damping recovery.
+
+`ContactModel.predict(material, t)` is the API the study and the estimator node use:
+    Prediction(delta, v, z, f_n, f_t, margin, admissible)
+numpy float32 (admissible: bool), batched over t; a scalar t gives 0-d arrays. F_n = k delta,
+F_t = sigma0 z with the material's k, sigma0; margin = mu |F_n| - |F_t|;
+admissible = |F_t| <= mu |F_n| + 0.01 N. Inference runs on CPU without autograd: by default through
+a small numpy float32 path (same weights, same math as the torch net) with the per-material
+embedding, scales and first-layer term cached; `backend='torch'` runs the torch modules under
+torch.no_grad() instead.
+
+Checkpoints (`save`/`load`) hold weights, the full resolved training config and its hash, the
+material table with descriptors, the scalers, method, data provenance (e.g. bag path + sha256),
+the training history and the package version. `load` refuses a checkpoint of another format or
+package version, a config whose stored hash does not match, or (when `expected_config` is given)
+a config that differs, naming the differing fields.
+"""
+import datetime
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Dict, List, Optional
+
+import numpy as np
+import torch
+
+from contact_estimator import __version__
+from contact_estimator.config import config_hash
+from contact_estimator.models.networks import ContactNet
+from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
+
+FORMAT = 'contact_estimator.model'
+FORMAT_VERSION = 1
+CONE_EPSILON = 0.01
+
+
+@dataclass
+class Prediction:
+    delta: np.ndarray
+    v: np.ndarray
+    z: np.ndarray
+    f_n: np.ndarray
+    f_t: np.ndarray
+    margin: np.ndarray
+    admissible: np.ndarray
+
+    def state(self) -> np.ndarray:
+        """(..., 3) array of delta, v, z."""
+        return np.stack([self.delta, self.v, self.z], axis=-1)
+
+
+def _silu(x):
+    return x / (1.0 + np.exp(-x))
+
+
+def _softplus(x):
+    return np.logaddexp(0.0, x).astype(np.float32)
+
+
+_NP_ACT = {'SiLU': _silu, 'Tanh': np.tanh, 'Softplus': _softplus, 'Identity': lambda x: x,
+           'ReLU': lambda x: np.maximum(x, 0)}
+
+
+def _numpy_layers(seq: torch.nn.Sequential):
+    """[(W^T, b, act)] of an nn.Sequential of Linear + activation modules, as float32 numpy."""
+    layers = []
+    for mod in seq:
+        if isinstance(mod, torch.nn.Linear):
+            layers.append([mod.weight.detach().numpy().T.astype(np.float32).copy(),
+                           mod.bias.detach().numpy().astype(np.float32).copy(), None])
+        else:
+            name = type(mod).__name__
+            if name not in _NP_ACT:
+                raise ValueError(f'no numpy path for activation {name}')
+            layers[-1][2] = _NP_ACT[name]
+    return layers
+
+
+def flatten(d, prefix=''):
+    out = {}
+    if isinstance(d, Mapping):
+        for key, value in d.items():
+            out.update(flatten(value, f'{prefix}{key}.'))
+    else:
+        out[prefix[:-1]] = d
+    return out
+
+
+def config_differences(a: dict, b: dict) -> List[str]:
+    fa, fb = flatten(a), flatten(b)
+    diffs = []
+    for key in sorted(set(fa) | set(fb)):
+        if fa.get(key, '<missing>') != fb.get(key, '<missing>'):
+            diffs.append(f'{key}: checkpoint {fa.get(key, "<missing>")!r} != expected '
+                         f'{fb.get(key, "<missing>")!r}')
+    return diffs
+
+
+def _descriptor(material) -> np.ndarray:
+    if isinstance(material, Material):
+        return material.descriptor()
+    if isinstance(material, Mapping):
+        missing = [k for k in DESCRIPTOR_KEYS if k not in material]
+        if missing:
+            raise ValueError(f'material descriptor lacks {missing}; need {DESCRIPTOR_KEYS}')
+        d = np.array([float(material[k]) for k in DESCRIPTOR_KEYS], dtype=np.float64)
+    else:
+        d = np.asarray(material, dtype=np.float64).reshape(-1)
+        if d.shape != (4,):
+            raise ValueError(f'material descriptor must be (k, sigma0, mu, v_s), got shape {d.shape}')
+    if not np.all(np.isfinite(d)) or np.any(d <= 0):
+        raise ValueError(f'material descriptor {dict(zip(DESCRIPTOR_KEYS, d))} must be finite and > 0')
+    return d
+
+
+class ContactModel:
+    def __init__(self, net: ContactNet, method: str, config: dict, materials: List[Material],
+                 history: Optional[dict] = None, condition: Optional[dict] = None,
+                 extra: Optional[dict] = None):
+        self.net = net.eval()
+        self.method = method
+        self.config = config
+        self.materials = list(materials)
+        self.history = history or {}
+        self.condition = condition or {}
+        self.extra = extra or {}
+        self.provenance: Dict = {}
+        self._cache: Dict[tuple, tuple] = {}
+        self._np = None
+
+    # ------------------------------------------------------------------ material handling
+    def material(self, name: str) -> Material:
+        for m in self.materials:
+            if m.name == name:
+                return m
+        raise KeyError(f'material {name!r} not in the model table {[m.name for m in self.materials]}')
+
+    def _resolve(self, material) -> np.ndarray:
+        if isinstance(material, str):
+            material = self.material(material)
+        return _descriptor(material)
+
+    def _terms(self, material):
+        """Cached (descriptor, embedding (D,), scale (3,), first-layer pre-activation (H,))."""
+        try:
+            hit = self._cache.get(material)
+        except TypeError:          # unhashable (a dict descriptor): key by its values
+            hit = None
+        if hit is not None:
+            return hit
+        d = self._resolve(material)
+        key = tuple(d.tolist())
+        hit = self._cache.get(key)
+        if hit is None:
+            with torch.no_grad():
+                desc = torch.tensor(d, dtype=torch.float32).reshape(1, 4)
+                e, scale = self.net.material_terms(desc)
+            self._prepare_numpy()
+            w1, b1, _ = self._np['state'][0]
+            e_np = e.numpy()[0].astype(np.float32)
+            pre = (e_np @ w1[:len(e_np)] + b1).astype(np.float32)
+            hit = (d.astype(np.float32), e_np, scale.numpy()[0].astype(np.float32), pre)
+            if len(self._cache) > 1024:
+                self._cache.clear()
+            self._cache[key] = hit
+        if isinstance(material, (str, Material)):
+            self._cache[material] = hit
+        return hit
+
+    def _prepare_numpy(self):
+        if self._np is None:
+            layers = _numpy_layers(self.net.state.net)
+            emb_dim = self.net.embedding.dim
+            self._np = {'state': layers, 'w1_time': layers[0][0][emb_dim:].copy(),
+                        'omegas': self.net.time.omegas.numpy().astype(np.float32),
+                        't_scale': np.float32(self.net.time.t_scale)}
+
+    def invalidate_cache(self):
+        self._cache.clear()
+        self._np = None
+
+    # ------------------------------------------------------------------ prediction
+    def _state_scalar(self, terms, t: float):
+        """Single-sample numpy path (no batching overhead)."""
+        if not math.isfinite(t):
+            raise ValueError('predict: t holds NaN/Inf')
+        npd = self._np
+        tt = np.float32(t)
+        wt = npd['omegas'] * tt
+        phi = np.concatenate(((tt / npd['t_scale'],), np.sin(wt), np.cos(wt)))
+        layers = npd['state']
+        h = layers[0][2](phi @ npd['w1_time'] + terms[3])
+        for w, b, act in layers[1:]:
+            h = h @ w + b
+            if act is not None:
+                h = act(h)
+        return (h * terms[2]).astype(np.float32, copy=False)
+
+    def _state(self, terms, t, backend):
+        if backend == 'numpy' and isinstance(t, (float, int, np.floating)):
+            return self._state_scalar(terms, float(t))
+        scalar = np.ndim(t) == 0
+        t_arr = np.asarray(t, dtype=np.float32).reshape(-1)
+        if not np.all(np.isfinite(t_arr)):
+            raise ValueError('predict: t holds NaN/Inf')
+        _d, e, scale, pre = terms
+        if backend == 'numpy':
+            npd = self._np
+            wt = t_arr[:, None] * npd['omegas']
+            phi = np.concatenate([t_arr[:, None] / npd['t_scale'], np.sin(wt), np.cos(wt)], axis=1)
+            layers = npd['state']
+            h = layers[0][2](phi @ npd['w1_time'] + pre)
+            for w, b, act in layers[1:]:
+                h = h @ w + b
+                if act is not None:
+                    h = act(h)
+            state = h * scale
+        elif backend == 'torch':
+            with torch.no_grad():
+                tt = torch.from_numpy(t_arr)
+                e_rows = torch.from_numpy(e).expand(len(t_arr), -1)
+                s_rows = torch.from_numpy(scale).expand(len(t_arr), -1)
+                state = self.net.forward_rows(e_rows, s_rows, tt).numpy()
+        else:
+            raise ValueError(f"backend must be 'numpy' or 'torch', got {backend!r}")
+        state = state.astype(np.float32, copy=False)
+        return state[0] if scalar else state
+
+    def predict_state(self, material, t, backend: str = 'numpy') -> np.ndarray:
+        """State (N, 3) (or (3,) for scalar t) as float32."""
+        return self._state(self._terms(material), t, backend)
+
+    def predict(self, material, t, backend: str = 'numpy') -> Prediction:
+        terms = self._terms(material)
+        state = self._state(terms, t, backend)
+        k, sigma0, mu = terms[0][0], terms[0][1], terms[0][2]
+        f_n = k * state[..., 0]
+        f_t = sigma0 * state[..., 2]
+        abs_fn_mu = mu * np.abs(f_n)
+        abs_ft = np.abs(f_t)
+        return Prediction(state[..., 0], state[..., 1], state[..., 2], f_n, f_t,
+                          abs_fn_mu - abs_ft, abs_ft <= abs_fn_mu + np.float32(CONE_EPSILON))
+
+    def state_nmae(self, materials: List[Material], samples) -> Optional[np.ndarray]:
+        """Per-channel (delta, v, z) MAE / std of the ground truth, per material of `samples`
+        (Samples with y_true; material_index into `materials`), averaged over those materials.
+        None when `samples` is empty."""
+        errs = []
+        for i, mat in enumerate(materials):
+            sel = samples.material_index == i
+            if np.any(sel):
+                truth = samples.y_true[sel]
+                pred = self.predict_state(mat, samples.t[sel])
+                errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
+        return np.mean(errs, axis=0) if errs else None
+
+    # ------------------------------------------------------------------ UDE
+    def _require_ude(self):
+        if self.net.g is None:
+            raise ValueError(f'ude_g: this is a {self.method!r} model, not a UDE model')
+
+    def damping_coefficient(self, material) -> float:
+        """s * softplus(h(e)) of the UDE: g(v, e) = v * coefficient."""
+        self._require_ude()
+        d = self._resolve(material)
+        with torch.no_grad():
+            e, _ = self.net.material_terms(torch.tensor(d, dtype=torch.float32).reshape(1, 4))
+            return float(self.net.g.coefficient(e)[0])
+
+    def ude_g(self, material, v) -> np.ndarray:
+        """g_theta(v, e) [N] for velocities v (array or scalar), float32."""
+        self._require_ude()
+        coeff = np.float32(self.damping_coefficient(material))
+        out = (np.asarray(v, dtype=np.float32) * coeff).astype(np.float32)
+        return out
+
+    def recover_c_n(self, material, v_min: float = None, v_max: float = None, n: int = None) -> dict:
+        """c_n_hat = least-squares slope of g(v) vs v (through 0) on [v_min, v_max]; and a v + b v^2 + c v^3."""
+        rec = self.config.get('recovery', {})
+        v_min = float(rec.get('v_min', -0.3) if v_min is None else v_min)
+        v_max = float(rec.get('v_max', 0.3) if v_max is None else v_max)
+        n = int(rec.get('n', 61) if n is None else n)
+        v = np.linspace(v_min, v_max, n)
+        g = self.ude_g(material, v).astype(np.float64)
+        slope = float(np.dot(g, v) / np.dot(v, v))
+        basis = np.stack([v, v ** 2, v ** 3], axis=1)
+        (a, b, c), *_ = np.linalg.lstsq(basis, g, rcond=None)
+        out = {'c_n_hat': slope, 'cubic': {'a': float(a), 'b': float(b), 'c': float(c)},
+               'v_range': [v_min, v_max]}
+        if isinstance(material, str):
+            material = self.material(material)
+        if isinstance(material, Material):
+            out.update(material=material.name, c_n_true=material.c_n,
+                       rel_error=abs(slope - material.c_n) / material.c_n)
+        return out
+
+    # ------------------------------------------------------------------ checkpoints
+    def to_checkpoint(self, provenance: Optional[dict] = None) -> dict:
+        sd = {k: v.detach().clone() for k, v in self.net.state_dict().items()}
+        return {
+            'format': FORMAT, 'format_version': FORMAT_VERSION, 'package_version': __version__,
+            'method': self.method, 'config': self.config, 'config_hash': config_hash(self.config),
+            'materials': [m.to_dict() for m in self.materials],
+            'descriptors': {m.name: m.descriptor().tolist() for m in self.materials},
+            'state_dict': sd,
+            'scalers': {'data_amplitude': torch.exp(self.net.log_amp).detach().tolist(),
+                        'descriptor_log_mean': self.net.embedding.normalizer.mean.tolist(),
+                        'descriptor_log_std': self.net.embedding.normalizer.std.tolist(),
+                        **self.extra.get('scalers', {})},
+            'history': self.history, 'condition': self.condition,
+            'provenance': dict(provenance or self.provenance or {}),
+            'created_utc': datetime.datetime.now(datetime.timezone.utc).isoformat(timespec='seconds'),
+        }
+
+    def save(self, path, provenance: Optional[dict] = None) -> Path:
+        path = Path(path)
+        if path.parent and not path.parent.exists():
+            path.parent.mkdir(parents=True, exist_ok=True)
+        if provenance is not None:
+            self.provenance = dict(provenance)
+        tmp = path.with_name(path.name + '.tmp')
+        torch.save(self.to_checkpoint(provenance), tmp)
+        os.replace(tmp, path)
+        return path
+
+    @classmethod
+    def load(cls, path, expected_config: Optional[dict] = None) -> 'ContactModel':
+        path = Path(path)
+        if not path.is_file():
+            raise FileNotFoundError(f'model checkpoint not found: {path}')
+        try:
+            ckpt = torch.load(path, map_location='cpu', weights_only=True)
+        except Exception as exc:  # noqa: BLE001 - report any unpickling problem as bad input
+            raise ValueError(f'{path}: not a readable contact_estimator checkpoint ({exc})') from exc
+        return cls.from_checkpoint(ckpt, expected_config, source=str(path))
+
+    @classmethod
+    def from_checkpoint(cls, ckpt, expected_config=None, source='checkpoint') -> 'ContactModel':
+        if not isinstance(ckpt, dict) or ckpt.get('format') != FORMAT:
+            raise ValueError(f'{source}: not a contact_estimator model checkpoint '
+                             f'(format {ckpt.get("format") if isinstance(ckpt, dict) else type(ckpt)!r})')
+        if ckpt.get('format_version') != FORMAT_VERSION:
+            raise ValueError(f'{source}: checkpoint format_version {ckpt.get("format_version")!r} '
+                             f'differs from the supported {FORMAT_VERSION}')
+        if ckpt.get('package_version') != __version__:
+            raise ValueError(f'{source}: checkpoint package_version {ckpt.get("package_version")!r} '
+                             f'differs from this contact_estimator {__version__!r}; retrain the model')
+        cfg = ckpt['config']
+        if config_hash(cfg) != ckpt.get('config_hash'):
+            raise ValueError(f'{source}: config_hash {ckpt.get("config_hash")!r} does not match the '
+                             f'stored config (hash {config_hash(cfg)}): the checkpoint was altered')
+        if expected_config is not None and config_hash(expected_config) != ckpt['config_hash']:
+            diffs = config_differences(cfg, expected_config)
+            raise ValueError(f'{source}: checkpoint config differs from the expected config: '
+                             + '; '.join(diffs[:8]) + (f' (+{len(diffs) - 8} more)' if len(diffs) > 8 else ''))
+        method = ckpt['method']
+        net = ContactNet(cfg['architecture'], ude=(method == 'ude'))
+        try:
+            net.load_state_dict(ckpt['state_dict'], strict=True)
+        except RuntimeError as exc:
+            raise ValueError(f'{source}: weights do not fit the stored architecture: {exc}') from exc
+        materials = [Material.from_dict(d) for d in ckpt['materials']]
+        model = cls(net, method, cfg, materials, ckpt.get('history'), ckpt.get('condition'))
+        model.provenance = ckpt.get('provenance', {})
+        model.extra = {'scalers': {k: v for k, v in ckpt.get('scalers', {}).items()
+                                   if k not in ('data_amplitude', 'descriptor_log_mean',
+                                                'descriptor_log_std')}}
+        model.checkpoint_info = {k: ckpt.get(k) for k in ('format_version', 'package_version',
+                                                           'config_hash', 'created_utc')}
+        return model

@@ -1,0 +1,1 @@
+"""Online state observers of the contact dynamics (ROS-free)."""

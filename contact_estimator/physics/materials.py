@@ -1,0 +1,69 @@
+"""The material table: LuGre contact parameters of each material and its study split."""
+from dataclasses import asdict, dataclass
+from typing import Dict, List, Optional
+
+import numpy as np
+
+from contact_estimator.config import load_yaml
+
+TRAIN = 'train'
+ZERO_SHOT = 'zero_shot'
+# Parameters a model may see (c_n is deliberately excluded: the UDE must discover it).
+DESCRIPTOR_KEYS = ('k', 'sigma0', 'mu', 'v_s')
+
+
+@dataclass(frozen=True)
+class Material:
+    name: str
+    k: float        # normal stiffness [N/m]
+    c_n: float      # normal damping [N s/m]
+    sigma0: float   # bristle stiffness [N/m]
+    mu: float       # Coulomb friction coefficient [-]
+    v_s: float      # Stribeck-like velocity scale [m/s]
+    split: str = TRAIN
+    id: Optional[int] = None
+
+    def descriptor(self) -> np.ndarray:
+        """(k, sigma0, mu, v_s): what a model is allowed to know about the material."""
+        return np.array([getattr(self, key) for key in DESCRIPTOR_KEYS], dtype=np.float64)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, d: dict) -> 'Material':
+        missing = [key for key in ('name', 'k', 'c_n', 'sigma0', 'mu', 'v_s') if key not in d]
+        if missing:
+            raise ValueError(f'material entry {d!r} lacks {missing}')
+        for key in ('k', 'c_n', 'sigma0', 'mu', 'v_s'):
+            value = float(d[key])
+            if not np.isfinite(value) or value <= 0:
+                raise ValueError(f'material {d["name"]!r}: {key} must be finite and > 0, got {value}')
+        split = d.get('split', TRAIN)
+        if split not in (TRAIN, ZERO_SHOT):
+            raise ValueError(f'material {d["name"]!r}: split must be {TRAIN!r} or {ZERO_SHOT!r}')
+        return cls(name=str(d['name']), k=float(d['k']), c_n=float(d['c_n']),
+                   sigma0=float(d['sigma0']), mu=float(d['mu']), v_s=float(d['v_s']),
+                   split=split, id=d.get('id'))
+
+
+def load_materials(path='materials') -> List[Material]:
+    cfg = load_yaml(path)
+    if 'materials' not in cfg:
+        raise ValueError(f'{path}: no "materials" list')
+    mats = [Material.from_dict(d) for d in cfg['materials']]
+    names = [m.name for m in mats]
+    if len(set(names)) != len(names):
+        raise ValueError(f'{path}: duplicate material names in {names}')
+    return mats
+
+
+def by_name(materials: List[Material]) -> Dict[str, Material]:
+    return {m.name: m for m in materials}
+
+
+def lookup(materials: List[Material], name: str) -> Material:
+    table = by_name(materials)
+    if name not in table:
+        raise KeyError(f'unknown material {name!r}; known: {sorted(table)}')
+    return table[name]

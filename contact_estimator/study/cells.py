@@ -1,0 +1,150 @@
+"""The study grid: the study config, its hash, and the cells (one trained model each)."""
+import math
+import platform
+import subprocess
+from pathlib import Path
+from typing import List
+
+import numpy as np
+
+from contact_estimator import __version__
+from contact_estimator.config import config_hash, deep_update, load_yaml
+from contact_estimator.physics.materials import load_materials
+from contact_estimator.training.config import PHYSICS_METHODS
+
+
+# ----------------------------------------------------------------------------- configuration
+def load_study_config(path=None, quick: bool = False) -> dict:
+    cfg = load_yaml(path or 'study')
+    base = cfg.pop('extends', None)
+    if base:                 # a variant study: the named config, with this file merged on top
+        cfg = deep_update(load_study_config(base, quick=False), cfg)
+        cfg.pop('quick', None)
+    quick_cfg = cfg.pop('quick', None) or {}
+    if quick:
+        cfg = deep_update(cfg, quick_cfg)
+    cfg['quick'] = bool(quick)
+    for key in ('grid', 'training', 'evaluation'):
+        if key not in cfg:
+            raise ValueError(f'study config lacks the "{key}" section')
+    grid = cfg['grid']
+    for key in ('densities', 'noise', 'scopes', 'methods', 'seeds'):
+        if not grid.get(key):
+            raise ValueError(f'study config grid.{key} must be a non-empty list')
+    bad = sorted(set(grid['methods']) - {'data', 'pinn', 'pinn_penalty'})
+    if bad:
+        raise ValueError(f'study config grid.methods: unknown {bad} (data, pinn, pinn_penalty; '
+                         'the UDE has its own "ude" section)')
+    bad = sorted(set(grid.get('collocation', ['paper'])) - {'paper', 'dense'})
+    if bad:
+        raise ValueError(f'study config grid.collocation: unknown {bad} (paper, dense)')
+    return cfg
+
+
+def resolve_training_config(spec: dict) -> dict:
+    """config/training.yaml, then preset `spec['preset']`, then `spec['overrides']`
+    (training.training_config of the models layer)."""
+    from contact_estimator.training.config import training_config
+    spec = spec or {}
+    return training_config(preset=spec.get('preset'), overrides=spec.get('overrides') or {})
+
+
+def versions() -> dict:
+    import torch
+    out = {'contact_estimator': __version__, 'torch': torch.__version__, 'numpy': np.__version__,
+           'python': platform.python_version()}
+    try:
+        out['git_commit'] = subprocess.run(
+            ['git', 'rev-parse', '--short', 'HEAD'], cwd=Path(__file__).resolve().parent,
+            capture_output=True, text=True, timeout=5).stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        out['git_commit'] = None
+    return out
+
+
+# The layers whose code determines a cell's numbers (hashed per cell, see code_hash).
+NUMERIC_LAYERS = ('contact_estimator.physics', 'contact_estimator.data', 'contact_estimator.models',
+                  'contact_estimator.training', 'contact_estimator.observer',
+                  'contact_estimator.study.evaluate', 'contact_estimator.study.metrics')
+
+
+def code_hash() -> str:
+    """Short hash of the source of every loaded module of the numeric layers (recorded per cell):
+    the modules a cell imports to train and evaluate, taken from sys.modules, not a hand list."""
+    import hashlib
+    import importlib
+    import sys
+    importlib.import_module('contact_estimator.training.trainer')
+    importlib.import_module('contact_estimator.study.evaluate')
+    h = hashlib.sha256()
+    names = sorted(n for n in sys.modules
+                   if any(n == p or n.startswith(p + '.') for p in NUMERIC_LAYERS))
+    for name in names:
+        path = getattr(sys.modules[name], '__file__', None)
+        if path:
+            h.update(name.encode())
+            h.update(Path(path).read_bytes())
+    return h.hexdigest()[:12]
+
+
+def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> dict:
+    vers = versions()
+    return {'training': training_cfg, 'dataset': dataset_cfg,
+            'materials': [m.to_dict() for m in materials],
+            'evaluation': cfg['evaluation'], 'ude': {k: v for k, v in (cfg.get('ude') or {}).items()
+                                                     if k not in ('conditions', 'collocation')},
+            'versions': {k: vers[k] for k in ('contact_estimator', 'torch')}}
+
+
+def study_hash(cfg: dict):
+    """(config hash, resolved training config, dataset config, materials) of a study config."""
+    dataset_cfg = load_yaml(cfg.get('dataset_config', 'dataset'))
+    materials = load_materials(cfg.get('materials_config', 'materials'))
+    training_cfg = resolve_training_config(cfg['training'])
+    return (config_hash(hash_basis(cfg, training_cfg, dataset_cfg, materials)), training_cfg,
+            dataset_cfg, materials)
+
+
+# ----------------------------------------------------------------------------- the grid
+def cell_id(c: dict) -> str:
+    return (f"{c['density']}_n{c['noise']:g}_{c['scope']}_{c['method']}_{c['collocation']}"
+            f"_s{c['seed']}")
+
+
+def expand_cells(cfg: dict) -> List[dict]:
+    """Every cell of the grid, in run order (see below)."""
+    grid = cfg['grid']
+    colls = list(grid.get('collocation') or ['paper'])
+    cells = []
+    ude = cfg.get('ude') or {}
+    # Order: seeds outermost, so an interrupted (or time-boxed) run holds complete seeds; within a
+    # seed the UDE cells first, then interp before extrap and dense/sparse side by side, so a partial
+    # run fills every table and the sparse-vs-dense comparison early.
+    for seed in grid['seeds']:
+        for cond in ude.get('conditions') or []:
+            for coll in ude.get('collocation') or ['paper']:
+                cells.append({'kind': 'ude', 'density': cond['density'],
+                              'noise': float(cond['noise']), 'scope': cond['scope'],
+                              'method': 'ude', 'collocation': coll, 'seed': int(seed)})
+        for scope in grid['scopes']:
+            for noise in grid['noise']:
+                for density in grid['densities']:
+                    for method in grid['methods']:
+                        for coll in (colls if method in PHYSICS_METHODS else ['none']):
+                            cells.append({'kind': 'ablation', 'density': density,
+                                          'noise': float(noise), 'scope': scope, 'method': method,
+                                          'collocation': coll, 'seed': int(seed)})
+    seen, out = set(), []
+    for c in cells:
+        c['id'] = cell_id(c)
+        if c['id'] not in seen:
+            seen.add(c['id'])
+            out.append(c)
+    return out
+
+
+def is_figure_cell(cfg: dict, cell: dict) -> bool:
+    fig = (cfg.get('figures') or {}).get('condition') or {}
+    same = (cell['density'] == fig.get('density') and cell['scope'] == fig.get('scope')
+            and math.isclose(cell['noise'], float(fig.get('noise', -1))))
+    return same or cell['method'] == 'ude'

@@ -1,0 +1,155 @@
+"""`contact-estimator train` / `ros2 run contact_estimator trainer`: train a contact model from a bag.
+
+Reads the recorded contact topics of a rosbag2 MCAP bag (ContactData.from_bag), applies the study's
+dataset protocol (density, noise, scope, seed), trains one model with the three-stage schedule and
+writes a self-describing checkpoint (weights, config, material table, scalers, method, provenance
+with the bag path and its sha256, package version).
+"""
+import argparse
+import hashlib
+import logging
+import sys
+import time
+from pathlib import Path
+
+from contact_estimator import __version__
+
+EXIT_BAD_INPUT = 2
+
+
+def bag_sha256(path) -> str:
+    """sha256 over a bag's files (name and content, sorted) or over a single file."""
+    path = Path(path)
+    h = hashlib.sha256()
+    files = sorted(p for p in path.rglob('*') if p.is_file()) if path.is_dir() else [path]
+    for f in files:
+        h.update(str(f.relative_to(path) if path.is_dir() else f.name).encode())
+        h.update(b'\0')
+        with open(f, 'rb') as fh:
+            for chunk in iter(lambda: fh.read(1 << 20), b''):
+                h.update(chunk)
+    return h.hexdigest()
+
+
+def build_parser() -> argparse.ArgumentParser:
+    from contact_estimator.training.config import COLLOCATIONS, METHODS, PRESETS
+    p = argparse.ArgumentParser(prog='contact-estimator train', description=__doc__.splitlines()[0])
+    src = p.add_mutually_exclusive_group(required=True)
+    src.add_argument('--bag', help='rosbag2 bag directory (or .mcap file) with the contact topics')
+    src.add_argument('--synthetic', action='store_true',
+                     help='train on synthetic data from the physics instead of a bag (no ROS needed)')
+    p.add_argument('--config', default=None, help='training config YAML (default config/training.yaml)')
+    p.add_argument('--dataset-config', default=None,
+                   help='dataset protocol YAML (default config/dataset.yaml)')
+    p.add_argument('--preset', choices=PRESETS, default='paper', help='training preset (%(default)s)')
+    p.add_argument('--method', choices=METHODS, required=True)
+    p.add_argument('--density', choices=('dense', 'sparse'), default='dense')
+    p.add_argument('--noise', type=float, default=None, metavar='SIGMA',
+                   help='draw fresh measurement noise of this level on the ground truth '
+                        '(omitted: use the recorded measurements as they are)')
+    p.add_argument('--scope', choices=('interp', 'extrap'), default='interp')
+    p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--collocation', choices=COLLOCATIONS, default=None,
+                   help='physics collocation points (default: the config, "paper")')
+    p.add_argument('--threads', type=int, default=None, help='torch threads (default: the config)')
+    p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
+                   help='override a training config entry, e.g. schedule.stage1.epochs=50 '
+                        '(VALUE parsed as YAML; repeatable)')
+    p.add_argument('--on-invalid', choices=('raise', 'drop'), default='raise',
+                   help='NaN/Inf samples or non-monotonic stamps in the bag: fail (default) or '
+                        'drop them (counted, logged and kept in the provenance)')
+    p.add_argument('--out', required=True, help='checkpoint path to write (model.pt)')
+    p.add_argument('--no-progress', action='store_true', help='no progress bar')
+    p.add_argument('--version', action='version', version=f'contact_estimator {__version__}')
+    return p
+
+
+def parse_overrides(items) -> dict:
+    import yaml
+    out = {}
+    for item in items:
+        if '=' not in item:
+            raise ValueError(f'--set expects KEY=VALUE, got {item!r}')
+        key, value = item.split('=', 1)
+        parts = [k for k in key.strip().split('.') if k]
+        if not parts:
+            raise ValueError(f'--set: empty key in {item!r}')
+        node = out
+        for k in parts[:-1]:
+            node = node.setdefault(k, {})
+        node[parts[-1]] = yaml.safe_load(value)
+    return out
+
+
+def strip_ros_args(argv):
+    """Drop a trailing `--ros-args ...` block (ros2 run may append one; the trainer has no ROS
+    parameters)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if '--ros-args' in argv:
+        i = argv.index('--ros-args')
+        rest = argv[i + 1:]
+        end = rest.index('--') + 1 if '--' in rest else len(rest)
+        argv = argv[:i] + rest[end:]
+    return argv
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(strip_ros_args(argv))
+    logging.basicConfig(level=logging.INFO, format='[trainer] %(message)s')
+    try:
+        return _run(args)
+    except (ValueError, KeyError, FileNotFoundError, FloatingPointError, OSError) as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f'contact-estimator train: error: {msg}', file=sys.stderr)
+        return EXIT_BAD_INPUT
+
+
+def _run(args) -> int:
+    from contact_estimator.config import load_yaml
+    from contact_estimator.data.protocol import build_dataset
+    from contact_estimator.data.series import ContactData
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    from contact_estimator.training.config import training_config
+    from contact_estimator.training.trainer import train_model
+    if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
+        raise ValueError(f'--noise must be >= 0, got {args.noise}')
+    dataset_cfg = load_yaml(args.dataset_config or 'dataset')
+    cfg = training_config(args.preset, path=args.config, overrides=parse_overrides(args.set))
+    phys = cfg.setdefault('loss', {}).setdefault('physics', {})
+    if args.dataset_config and phys.get('mass') is None:
+        # the residuals must use the mass of the data's own protocol file
+        phys['mass'] = float(dataset_cfg.get('physics', {}).get('mass', 1.0))
+    if args.threads is not None:
+        cfg.setdefault('runtime', {})['threads'] = int(args.threads)
+    collocation = args.collocation or cfg.get('collocation', {}).get('default', 'paper')
+    t0 = time.perf_counter()
+    if args.bag:
+        bag = Path(args.bag)
+        if not bag.exists():
+            raise FileNotFoundError(f'bag not found: {bag}')
+        data = ContactData.from_bag(bag, on_invalid=args.on_invalid)
+        dropped = data.source.get('dropped') if isinstance(data.source, dict) else None
+        if dropped:
+            logging.warning('dropped invalid samples while reading %s: %s', bag, dropped)
+        provenance = {'kind': 'bag', 'bag_path': str(bag.resolve()), 'bag_sha256': bag_sha256(bag),
+                      'reader_source': data.source}
+    else:
+        from contact_estimator.physics.materials import load_materials
+        data = synthetic_contact_data(load_materials(), dataset_cfg)
+        provenance = {'kind': 'synthetic', 'source': data.source}
+    data.validate()
+    dataset = build_dataset(data, args.density, args.noise, args.scope, args.seed, dataset_cfg)
+    logging.info('data: %d materials, %d train / %d val / %d test samples (%.1fs)',
+                 len(dataset.materials), len(dataset.train), len(dataset.val), len(dataset.test),
+                 time.perf_counter() - t0)
+    model = train_model(dataset, args.method, cfg, seed=args.seed, collocation=collocation,
+                        progress=not args.no_progress)
+    provenance.update(condition=dataset.condition, seed=args.seed, preset=args.preset,
+                      collocation=collocation, command='contact-estimator train')
+    out = model.save(args.out, provenance=provenance)
+    logging.info('wrote %s', out)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,184 @@
+"""The training problem (material tensors, rows, loss scales) and the loss terms of every method."""
+from typing import Dict, Optional
+
+import numpy as np
+import torch
+
+from contact_estimator.config import load_yaml
+from contact_estimator.data.protocol import Dataset
+from contact_estimator.models.networks import ContactNet
+from contact_estimator.models.residuals import (
+    RESIDUAL_NAMES,
+    AdaptiveResidualWeights,
+    cone_penalty,
+    lugre_residuals,
+)
+from contact_estimator.training.batches import Rows, StencilPlan
+from contact_estimator.training.config import COLLOCATIONS
+
+
+def physics_mass(cfg: dict) -> float:
+    mass = cfg.get('loss', {}).get('physics', {}).get('mass')
+    if mass is None:
+        mass = load_yaml('dataset').get('physics', {}).get('mass', 1.0)
+    return float(mass)
+
+
+class Problem:
+    """Everything the losses need: material tensors, train/val/collocation rows, loss scales."""
+
+    def __init__(self, dataset: Dataset, method: str, cfg: dict, collocation: str):
+        mats = dataset.materials
+        self.n_materials = len(mats)
+        self.desc = torch.tensor(np.array([m.descriptor() for m in mats]), dtype=torch.float32)
+        self.k = torch.tensor([m.k for m in mats], dtype=torch.float32)
+        self.c_n = torch.tensor([m.c_n for m in mats], dtype=torch.float32)
+        self.sigma0 = torch.tensor([m.sigma0 for m in mats], dtype=torch.float32)
+        self.mu = torch.tensor([m.mu for m in mats], dtype=torch.float32)
+        self.v_s = torch.tensor([m.v_s for m in mats], dtype=torch.float32)
+        if len(dataset.train) == 0:
+            raise ValueError('dataset has no training samples')
+        self.train = Rows(dataset.train)
+        self.val = Rows(dataset.val) if len(dataset.val) else None
+        self.train_mats = torch.unique(self.train.mi)
+        # per-material, per-channel std of the training targets: the data-loss normalisation
+        scale = torch.ones(self.n_materials, 3)
+        for m in self.train_mats.tolist():
+            y = self.train.y[self.train.mi == m]
+            s = y.std(dim=0, unbiased=False) if len(y) > 1 else y.abs().mean(dim=0)
+            scale[m] = torch.clamp(s, min=1e-6)
+        self.loss_scale = scale
+        # stiffness prior of the output scaling (networks.ContactNet): k_ref = geometric mean k
+        power = float(cfg.get('architecture', {}).get('output', {}).get('stiffness_power', 0.0))
+        self.k_ref = torch.exp(torch.log(self.k[self.train_mats]).mean())
+        prior = (self.k[self.train.mi] / self.k_ref) ** power
+        # initial output amplitude (data scaler): max |y / prior| per channel over the training targets
+        self.amp0 = torch.clamp((self.train.y[:, :2] * prior[:, None]).abs().max(dim=0).values,
+                                min=1e-6)
+        if collocation == 'paper':
+            self.coll = self.train
+            self.coll_is_train = True
+        elif collocation == 'dense':
+            self.coll = Rows(dataset.collocation)
+            self.coll_is_train = False
+        else:
+            raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
+        phys = cfg.get('loss', {}).get('physics', {})
+        self.dt = float(phys.get('dt', 0.01))
+        self.mass = physics_mass(cfg)
+
+
+# ---------------------------------------------------------------------------------- losses
+class Objective:
+    def __init__(self, net: ContactNet, prob: Problem, method: str, cfg: dict):
+        self.net, self.p, self.method = net, prob, method
+        loss = cfg.get('loss', {})
+        con = loss.get('contrastive', {})
+        self.con_weight = float(con.get('weight', 0.1))
+        self.con_margin = float(con.get('margin', 2.0))
+        pen = loss.get('penalty', {})
+        self.pen = dict(lambda_ineq=float(pen.get('lambda_ineq', 0.5)),
+                        lambda_friction=float(pen.get('lambda_friction', 1.5)),
+                        lambda_neg=float(pen.get('lambda_neg', 0.02)))
+        self.phys_weight = float(loss.get('physics', {}).get('weight', 1.0))
+        # evaluate each (material, time) point of a physics batch once (see StencilPlan)
+        self.dedup = bool(cfg.get('runtime', {}).get('stencil_dedup', True))
+        self._full_plan = None
+        self.n_evals = 0               # state-net evaluations (rows through the net), for benchmarks
+        ad = loss.get('physics', {}).get('adaptive', {})
+        bounds = AdaptiveResidualWeights().bounds
+        bounds.update({k: tuple(float(x) for x in v) for k, v in (ad.get('bounds') or {}).items()})
+        self.weights = AdaptiveResidualWeights(beta=float(ad.get('beta', 0.95)),
+                                               eps=float(ad.get('eps', 1e-8)), bounds=bounds)
+
+    def plan(self, tr: Rows, c: Rows, full: bool) -> Optional[StencilPlan]:
+        """The stencil plan of a physics batch (cached for the full batch); None: no dedup."""
+        if not self.dedup:
+            return None
+        if full:
+            if self._full_plan is None:
+                self._full_plan = [StencilPlan.build(c, None if self.p.coll_is_train else tr,
+                                                      self.p.dt)]
+            return self._full_plan[0]
+        return StencilPlan.build(c, None if self.p.coll_is_train else tr, self.p.dt)
+
+    def contrastive(self, e_all):
+        e = e_all[self.p.train_mats]
+        if len(e) < 2:
+            return e_all.sum() * 0.0
+        d = torch.cdist(e, e)
+        iu = torch.triu_indices(len(e), len(e), offset=1)
+        return torch.relu(self.con_margin - d[iu[0], iu[1]]).pow(2).mean()
+
+    def data_loss(self, pred, rows: Rows):
+        if len(rows) == 0:                 # a collocation-only batch (dense collocation, blocks)
+            return pred.sum() * 0.0
+        return (((pred - rows.y) / self.p.loss_scale[rows.mi]) ** 2).mean()
+
+    def terms(self, physics: bool, penalty: bool, update_weights: bool = False,
+              batch=None) -> Dict[str, torch.Tensor]:
+        """Loss terms on the full data, or on `batch` = (train rows, collocation rows)."""
+        p, net = self.p, self.net
+        e_all, scale_all = net.material_terms(p.desc)
+        out = {'contrastive': self.contrastive(e_all)}
+        tr, c = (p.train, p.coll) if batch is None else batch
+        if not physics:
+            pred = net.forward_rows(e_all[tr.mi], scale_all[tr.mi], tr.t)
+            self.n_evals += len(tr)
+            out['data'] = self.data_loss(pred, tr)
+            out['total'] = out['data'] + self.con_weight * out['contrastive']
+            return out
+        n = len(c)
+        plan = self.plan(tr, c, full=batch is None)
+        if plan is not None:
+            y_unique = net.forward_rows(e_all[plan.mi], scale_all[plan.mi], plan.t)
+            y_all = y_unique[plan.index]
+            self.n_evals += plan.n_points
+        else:
+            mi3 = c.mi.repeat(3)
+            t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
+            parts = [t3]
+            if not p.coll_is_train:
+                parts.append(tr.t)
+                mi_all = torch.cat([mi3, tr.mi])
+            else:
+                mi_all = mi3
+            t_all = torch.cat(parts)
+            y_all = net.forward_rows(e_all[mi_all], scale_all[mi_all], t_all)
+            self.n_evals += len(t_all)
+        s_minus, s_0, s_plus = y_all[:n], y_all[n:2 * n], y_all[2 * n:3 * n]
+        pred_train = s_0 if p.coll_is_train else y_all[3 * n:]
+        out['data'] = self.data_loss(pred_train, tr)
+        sc = scale_all[c.mi].detach()
+        k = p.k[c.mi]
+        if self.method == 'ude':
+            damping = net.g(s_0[:, 1], e_all[c.mi])
+            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.dt, k, None, p.v_s[c.mi], p.mass,
+                                         c.f_ext, damping=damping)
+        else:
+            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.dt, k, p.c_n[c.mi], p.v_s[c.mi],
+                                         p.mass, c.f_ext)
+        f_scale = k * sc[:, 0]
+        res = {'r1': r1 / sc[:, 1], 'r2': r2 / f_scale, 'r3': r3 / sc[:, 1]}
+        if update_weights:
+            self.weights.update(res)
+        w = self.weights.weights()
+        total = out['data'] + self.con_weight * out['contrastive']
+        for name in RESIDUAL_NAMES:
+            out[name] = res[name].pow(2).mean()
+            total = total + self.phys_weight * w[name] * out[name]
+        if penalty:
+            f_n = k * s_0[:, 0] / f_scale
+            f_t = p.sigma0[c.mi] * s_0[:, 2] / f_scale
+            out['penalty'] = cone_penalty(f_n, f_t, p.mu[c.mi], **self.pen)
+            total = total + out['penalty']
+        out['total'] = total
+        return out
+
+    def val_loss(self):
+        if self.p.val is None:
+            return None
+        with torch.no_grad():
+            e_all, scale_all = self.net.material_terms(self.p.desc)
+            v = self.p.val
+            return float(self.data_loss(self.net.forward_rows(e_all[v.mi], scale_all[v.mi], v.t), v))
