@@ -1,14 +1,11 @@
 """Shared fixtures: an isolated DDS domain for the whole test session, paths to real bags."""
-import os
-import sys
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
+from contact_estimator.ros.ros_env import reserved_domain
 
-from contact_estimator.ros.ros_env import reserved_domain  # noqa: E402
+REPO = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope='session', autouse=True)
@@ -18,19 +15,15 @@ def ros_env():
     Child processes get the returned dict as `env=`; rclpy.init() in-process uses os.environ.
     """
     with reserved_domain(apply_to_os_environ=True) as env:
-        env = dict(env)
-        env['PYTHONPATH'] = os.pathsep.join(filter(None, [str(REPO), env.get('PYTHONPATH')]))
-        yield env
+        yield dict(env)
 
 
 @pytest.fixture(scope='session')
 def real_bags_dir():
-    """../shared/real_bags: bags recorded by real rosbag2 (see its README)."""
-    for candidate in (REPO.parent / 'shared' / 'real_bags', REPO / 'shared' / 'real_bags',
-                      Path(os.environ.get('CONTACT_ESTIMATOR_REAL_BAGS', '/nonexistent'))):
-        if candidate.is_dir():
-            return candidate
-    pytest.fail('real rosbag2 bags not found: expected ../shared/real_bags next to the repository')
+    """test/data/real_bags: bags recorded by real rosbag2 (Apache-2.0, see its README and LICENSE)."""
+    path = REPO / 'test' / 'data' / 'real_bags'
+    assert (path / 'talker.mcap').is_file(), f'{path} lacks the real rosbag2 test bags'
+    return path
 
 
 @pytest.fixture

@@ -9,11 +9,10 @@ from pathlib import Path
 
 import yaml
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
+from contact_estimator.ros import estimator_node, recorder_node, replay_node
+from contact_estimator.ros.node_runtime import param_table_markdown
 
-from contact_estimator.ros import estimator_node, recorder_node, replay_node  # noqa: E402
-from contact_estimator.ros.node_runtime import param_table_markdown  # noqa: E402
+REPO = Path(__file__).resolve().parent.parent
 
 NODES = {  # node name -> (module, params file)
     'contact_replay': (replay_node, 'config/replay.yaml'),
