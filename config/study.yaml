@@ -1,4 +1,5 @@
-# The factorial study of issue 5: `contact-estimator study [--config config/study.yaml] [--quick]
+# The factorial study of issue 5 (variants of this file: config/study.quick.yaml, the `--quick`
+# smoke run; config/study.physics_weight10.yaml, a sensitivity study): `contact-estimator study [--config config/study.yaml] [--quick]
 # [--workers N] --out reports/<name>/`.
 #
 # A *cell* is one trained model: (density, noise, scope, method, collocation, seed). Every cell builds
@@ -33,7 +34,7 @@ training:
 
 evaluation:
   residual_dt: 0.01        # central-difference step of the evaluation residuals [s] (as in training)
-  cone_epsilon: 0.01       # violation if |F_t| > mu |F_n| + epsilon [N]
+  # violations: |F_t| > mu |F_n| + epsilon with the data's epsilon (physics.cone_epsilon of config/dataset.yaml)
   # Material groups of Table 3: the held-out materials are those with split zero_shot in materials.yaml.
 
 # Figures 2, 4, 5 (zero-shot trajectories) use the models of this condition and seed.
@@ -44,6 +45,9 @@ figures:
   dpi: 120
 
 workers: 2                 # parallel worker processes (spawn), 1 torch thread each
+label: null                # a line shown at the top of report.md (variants set it)
+dataset_config: null       # a variant/overrides file of config/dataset.yaml (null: the default)
+materials_config: materials  # the material table (a name under config/ or a path)
 
 # Verdict rules (claim by claim, computed from the measured numbers; see study_report.py).
 verdict:
@@ -75,23 +79,3 @@ paper:
     zero_shot: zero-shot materials are predicted within 5 % of the regular materials
     extrap: physics does not help temporal extrapolation
     ude: the UDE recovers c_n within 1.2-16.3 %
-
-# `--quick`: deep-merged over everything above. A tiny grid (1 seed, sparse, both scopes so every
-# table has cells), the training preset `quick` (few epochs): a few minutes on 2 cores.
-quick:
-  grid:
-    densities: [sparse]
-    noise: [0.01]
-    scopes: [interp, extrap]
-    methods: [data, pinn, pinn_penalty]
-    collocation: [paper]
-    seeds: [0]
-  ude:
-    conditions:
-      - {density: sparse, noise: 0.01, scope: interp}
-    collocation: [paper]
-  training:
-    preset: quick
-  figures:
-    condition: {density: sparse, noise: 0.01, scope: interp}
-    dpi: 60

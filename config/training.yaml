@@ -1,7 +1,9 @@
 # Training configuration of the contact models (paper's Table 5 sizes and schedule).
-# The base below is the paper configuration; `presets` are merged on top of it
-# (contact_estimator.training.training_config(preset=...)). A checkpoint stores the fully
-# resolved config (without `presets`) and its hash.
+# This file is the paper configuration and holds every key; the presets are variant files that
+# extend it (config/training.demo.yaml, config/training.quick.yaml; `--preset NAME` or
+# contact_estimator.training.training_config(preset=...)). A checkpoint stores the fully resolved
+# config and its hash.
+preset: paper              # label of the resolved config (a variant file sets its own name)
 # Wall time per model on this 2-core machine: see docs/bench/ (`make bench`) and the README.
 runtime:
   # torch intra-op threads while training (null: leave torch's setting alone). 1 by default:
@@ -50,7 +52,6 @@ loss:
     margin: 2.0
   physics:
     dt: 0.01               # central-difference step [s]
-    mass: null             # null: physics.mass of config/dataset.yaml
     # total = data + weight * sum_i lambda_i MSE(R_i / scale_i) (+ penalty); lambda_i adaptive
     weight: 100.0          # residuals are normalised by 2x max amplitudes: x100 balances them with the data loss
     # measured trade-off (3 seeds, interp, paper collocation; docs/results and
@@ -118,21 +119,3 @@ recovery:                  # UDE c_n recovery: fit of g(v) over this velocity ra
   v_max: 0.3
   n: 61
 log_every: 10              # progress-bar refresh / history of residual weights (epochs)
-presets:
-  paper: {}
-  demo:                    # ~20-25 s on 2 cores (full 10-material dense data, PINN)
-    architecture:
-      state: {hidden: [128, 128, 64, 32]}
-    schedule:
-      stage1: {epochs: 200, lr: 1.0e-3, patience: 80}
-      stage2: {epochs: 200, lr: 5.0e-4}
-      stage3: {max_iter: 150}
-      ude_g: {epochs: 300, lr: 2.0e-2}
-  quick:                   # tests / CI: seconds
-    architecture:
-      state: {hidden: [64, 64, 32]}
-    schedule:
-      stage1: {epochs: 200, lr: 3.0e-3, patience: 60, batch_size: null}
-      stage2: {epochs: 200, lr: 1.0e-3, batch_size: null}
-      stage3: {max_iter: 200}
-      ude_g: {epochs: 200, lr: 2.0e-2}

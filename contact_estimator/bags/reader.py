@@ -19,7 +19,6 @@ scanning it; for intact files from the MCAP statistics record.
     for raw, msg in bag.decoded():               # decoded with mcap_ros2, from the bag's schema
         ...
 """
-import hashlib
 import heapq
 import logging
 from dataclasses import dataclass, field
@@ -33,6 +32,7 @@ from contact_estimator.bags.metadata import (
     MetadataError,
     parse_qos_profiles,
 )
+from contact_estimator.config import files_sha256
 
 LOG = logging.getLogger(__name__)
 
@@ -133,16 +133,10 @@ class BagReader:
     def mcap_metadata(self) -> List[Tuple[str, Dict[str, str]]]:
         return [m for f in self.files for m in f.metadata]
 
-    def sha256(self) -> Dict[str, str]:
-        """{file name: sha256 hex} of the bag's MCAP files."""
-        out = {}
-        for f in self.files:
-            h = hashlib.sha256()
-            with open(f.path, 'rb') as fh:
-                for block in iter(lambda: fh.read(1 << 20), b''):
-                    h.update(block)
-            out[f.path.name] = h.hexdigest()
-        return out
+    def digest(self) -> Tuple[str, List[dict]]:
+        """(sha256 of the bag's MCAP files' bytes in order, [{name, sha256, size}]): the bag's one
+        digest (metadata.yaml is not part of it: rosbag2 rewrites it, e.g. on reindex)."""
+        return files_sha256(self.file_paths)
 
     def schema_text(self, type_name: str) -> Optional[str]:
         for f in self.files:

@@ -21,6 +21,7 @@ from contact_estimator.config import deep_update, load_yaml
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.data.synthetic import synthetic_contact_data
 from contact_estimator.physics.materials import load_materials
+from contact_estimator.study.metrics import state_nmae, truth_scales
 from contact_estimator.training.config import METHODS, training_config
 from contact_estimator.training.trainer import train_model
 
@@ -35,11 +36,12 @@ def _data(quick: bool):
         mats = [m for m in mats if m.name in ('material_1', 'material_4', 'material_7', 'material_3')]
         dcfg = deep_update(dcfg, {'time': {'t_end': 2.0}})
     data = synthetic_contact_data(mats, dcfg)
-    return build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    return ds, truth_scales(ds)
 
 
-def _nmae(model, ds, samples):
-    err = model.state_nmae(ds.materials, samples)
+def _nmae(model, ds, samples, scales):
+    err = state_nmae(model, ds.materials, samples, scales)
     return None if err is None else [round(float(x), 4) for x in err]
 
 
@@ -80,7 +82,7 @@ def _bare_row_us(cfg: dict, rows: int = 512, reps: int = 40) -> float:
 
 
 def run(quick: bool = False) -> dict:
-    ds = _data(quick)
+    ds, scales = _data(quick)
     cfg = training_config('quick' if quick else 'paper')
     out = {'preset': cfg.get('preset'), 'threads': cfg.get('runtime', {}).get('threads'),
            'n_train': len(ds.train), 'n_materials': len(ds.materials), 'collocation': 'paper',
@@ -99,8 +101,8 @@ def run(quick: bool = False) -> dict:
                'lbfgs_iters': h['stage3'].get('n_iter'), 'lbfgs_evals': h['stage3'].get('func_evals'),
                'lbfgs_stop': h['stage3'].get('stop_reason'),
                'net_evaluations': h['net_evaluations'],
-               'val_loss': h.get('val_loss'), 'test_nmae': _nmae(model, ds, ds.test),
-               'zero_shot_nmae': _nmae(model, ds, ds.zero_shot),
+               'val_loss': h.get('val_loss'), 'test_nmae': _nmae(model, ds, ds.test, scales),
+               'zero_shot_nmae': _nmae(model, ds, ds.zero_shot, scales),
                'goal_met': wall <= GOAL_TRAIN_S}
         if 'residual_weights' in h:
             rec['residual_weights'] = {k: round(v, 4) for k, v in h['residual_weights'].items()}

@@ -30,11 +30,10 @@ Sample policy (documented choice):
   the documented order (delta, v, z) when it holds exactly three positions;
 - true_state is used only when it covers every kept sample (else ignored, with a note).
 """
-import hashlib
 import json
 import logging
 from pathlib import Path
-from typing import Dict, Iterable, List, Optional, Sequence, Tuple
+from typing import Dict, Iterable, List, NamedTuple, Optional, Tuple
 
 import numpy as np
 
@@ -62,7 +61,8 @@ from contact_estimator.data.topics import (
     topic_name,
     wrench_msg,
 )
-from contact_estimator.physics.lugre import STATE_NAMES
+from contact_estimator.physics.lugre import CONE_EPSILON, STATE_NAMES
+from contact_estimator.physics.materials import Material
 
 LOG = logging.getLogger(__name__)
 
@@ -103,7 +103,9 @@ def write_contact_bag(path, data: ContactData, qos: Optional[Dict[str, List[dict
         raise ValueError(f'qos overrides for unknown kinds {bad}; expected some of {list(KINDS)}')
     custom = {CUSTOM_PREFIX + 'format': '1',
               CUSTOM_PREFIX + 'materials': json.dumps([m.name for m in data.materials]),
-              CUSTOM_PREFIX + 'source': json.dumps(data.source, sort_keys=True, default=str)}
+              CUSTOM_PREFIX + 'source': json.dumps(data.source, sort_keys=True, default=str),
+              CUSTOM_PREFIX + 'physics': json.dumps({'mass': data.mass,
+                                                     'cone_epsilon': data.cone_epsilon})}
     if 'noise' in data.source:
         custom[CUSTOM_PREFIX + 'noise'] = json.dumps(data.source['noise'], sort_keys=True)
     custom.update(custom_data or {})
@@ -228,31 +230,66 @@ def _clean(material, topic, stamps, values, drops: _Drops):
     return stamps[keep], values[keep]
 
 
-def _sha256_files(paths: Sequence[Path]) -> Tuple[str, List[dict]]:
-    total = hashlib.sha256()
-    files = []
-    for p in paths:
-        h = hashlib.sha256()
-        with open(p, 'rb') as f:
-            for block in iter(lambda: f.read(1 << 20), b''):
-                h.update(block)
-                total.update(block)
-        files.append({'name': p.name, 'sha256': h.hexdigest(), 'size': p.stat().st_size})
-    return total.hexdigest(), files
-
-
 def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
-                     on_invalid: str = 'raise') -> ContactData:
+                     on_invalid: str = 'raise', physics: Optional[dict] = None) -> ContactData:
     """ContactData from a bag holding /contact/<material>/... topics (see module docstring).
 
     materials: names to read (default: every material with a contact stream in the bag).
     on_invalid: 'raise' (default) or 'drop' for NaN/Inf samples and duplicate/backwards stamps.
-    source: kind 'bag', path, sha256 (of the MCAP files' bytes in order), files, noise/dataset
-    info when the bag carries it (custom_data), dropped-sample counts, reader notes.
+    physics: {'mass', 'cone_epsilon'} of the data when the bag does not record them (bags written
+    by `write_contact_bag` do; a robot's recording does not): the `physics` section of the resolved
+    dataset config. source: kind 'bag', path, sha256 (of the MCAP files' bytes in order), files,
+    noise/dataset info when the bag carries it (custom_data), dropped-sample counts, reader notes.
     """
     if on_invalid not in ON_INVALID:
         raise ValueError(f'on_invalid must be one of {ON_INVALID}, got {on_invalid!r}')
     bag = BagReader(path)
+    streams = _contact_streams(bag, materials)
+    wanted_topics = [topic_name(m, k) for m, kinds in streams.items() for k in kinds
+                     if k in ('measured_state', 'applied_force', 'true_state', 'descriptor')]
+    raw: Dict[str, List[bytes]] = {t: [] for t in wanted_topics}
+    for msg in bag.messages(wanted_topics):
+        raw[msg.topic].append(msg.data)
+    custom = bag.custom_data
+    drops = _Drops(on_invalid)
+    notes = list(bag.notes)
+    series = [_material_series(bag, mat, raw, drops, notes)
+              for mat in _material_order(streams, custom)]
+    sha, files = bag.digest()
+    source = {'kind': 'bag', 'path': str(Path(path).resolve()), 'sha256': sha, 'files': files,
+              'onset_ns': {s.material.name: s.onset_ns for s in series},
+              'recovered': bag.recovered, 'notes': notes, 'dropped': drops.counts,
+              'on_invalid': on_invalid, 'library': bag.library,
+              'ros_distro': bag.metadata.ros_distro if bag.metadata else None}
+    for key, label in (('noise', 'noise'), ('source', 'dataset'), ('physics', 'physics')):
+        text = custom.get(CUSTOM_PREFIX + key)
+        if text:
+            try:
+                source[label] = json.loads(text)
+            except ValueError:
+                source[label] = text
+    phys = _data_physics(source.get('physics'), physics, notes)
+    source['physics'] = phys
+    return ContactData([s.series for s in series], source, mass=phys['mass'],
+                       cone_epsilon=phys['cone_epsilon'])
+
+
+def _data_physics(recorded, given: Optional[dict], notes: List[str]) -> dict:
+    """{'mass', 'cone_epsilon', 'from'}: what the bag recorded, else the caller's, else defaults."""
+    out = {'mass': 1.0, 'cone_epsilon': CONE_EPSILON, 'from': 'default'}
+    for origin, values in (('config', given), ('bag', recorded)):
+        if isinstance(values, dict) and values.get('mass') is not None:
+            out = {'mass': float(values['mass']),
+                   'cone_epsilon': float(values.get('cone_epsilon', CONE_EPSILON)), 'from': origin}
+    if isinstance(given, dict) and out['from'] == 'bag' and given.get('mass') is not None \
+            and float(given['mass']) != out['mass']:
+        notes.append(f'the bag records mass {out["mass"]:g} kg; the given {float(given["mass"]):g} '
+                     'kg is not used')
+    return out
+
+
+def _contact_streams(bag: BagReader, materials: Optional[Iterable[str]]) -> Dict[str, dict]:
+    """{material: {kind: TopicInfo}} of the bag's contact streams, checked (names the problem)."""
     layout = contact_layout(bag.topics)
     streams = {m: kinds for m, kinds in layout.items() if 'measured_state' in kinds
                or 'applied_force' in kinds}
@@ -277,13 +314,11 @@ def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
             if info.type != KINDS[kind]:
                 raise ValueError(f'bag {bag.path}: topic {info.name} has type {info.type}, '
                                  f'expected {KINDS[kind]}')
-    wanted_topics = [topic_name(m, k) for m, kinds in streams.items() for k in kinds
-                     if k in ('measured_state', 'applied_force', 'true_state', 'descriptor')]
-    raw: Dict[str, List[bytes]] = {t: [] for t in wanted_topics}
-    for msg in bag.messages(wanted_topics):
-        raw[msg.topic].append(msg.data)
+    return streams
 
-    custom = bag.custom_data
+
+def _material_order(streams: Dict[str, dict], custom: Dict[str, str]) -> List[str]:
+    """The materials in the order the bag lists them (custom data), then any others."""
     order = list(streams)
     if CUSTOM_PREFIX + 'materials' in custom:
         try:
@@ -291,67 +326,60 @@ def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
             order = [m for m in listed if m in streams] + [m for m in streams if m not in listed]
         except (ValueError, TypeError):
             pass
-    drops = _Drops(on_invalid)
-    series = []
-    onsets = {}
-    notes = list(bag.notes)
-    for mat in order:
-        kinds = streams[mat]
-        dtopic = topic_name(mat, 'descriptor')
-        decoder = bag.decoder(dtopic)
-        descs = [material_from_descriptor(decoder(d), dtopic) for d in raw[dtopic]]
-        material = descs[0]
-        if material.name != mat:
-            raise ValueError(f'{dtopic}: descriptor names material {material.name!r}, '
-                             f'not {mat!r}')
-        if any(d != material for d in descs[1:]):
-            raise ValueError(f'{dtopic}: conflicting descriptor messages for material {mat!r}')
-        mtopic, ftopic = topic_name(mat, 'measured_state'), topic_name(mat, 'applied_force')
-        ms, mv = decode_joint_states(raw[mtopic], STATE_NAMES, mtopic)
-        fs, fforce, _ = decode_wrenches(raw[ftopic], ftopic)
-        ms, mv = _clean(mat, mtopic, ms, mv, drops)
-        fs, fz = _clean(mat, ftopic, fs, fforce[:, 2:3], drops)
-        common, mi, fi = np.intersect1d(ms, fs, assume_unique=True, return_indices=True)
-        um = np.ones(len(ms), bool)
-        um[mi] = False
-        uf = np.ones(len(fs), bool)
-        uf[fi] = False
-        drops.handle(mat, mtopic, 'no applied_force sample at the same stamp', um, ms,
-                     always_drop=True)
-        drops.handle(mat, ftopic, 'no measured_state sample at the same stamp', uf, fs,
-                     always_drop=True)
-        if len(common) == 0:
-            raise ValueError(f'bag {bag.path}: material {mat!r} has no measured_state sample '
-                             'with an applied_force sample of the same stamp')
-        measured, f_ext = mv[mi], fz[fi, 0]
-        true_state = None
-        ttopic = topic_name(mat, 'true_state')
-        if raw.get(ttopic):
-            ts, tv = decode_joint_states(raw[ttopic], STATE_NAMES, ttopic)
-            ts, tv = _clean(mat, ttopic, ts, tv, drops)
-            _, ci, ti = np.intersect1d(common, ts, assume_unique=True, return_indices=True)
-            if len(ci) == len(common):
-                true_state = tv[ti]
-            else:
-                notes.append(f'{ttopic}: covers {len(ci)} of {len(common)} samples: ignored')
-                LOG.warning('%s', notes[-1])
-        onsets[mat] = int(common[0])
-        t = (common - common[0]).astype(np.float64) / 1e9
-        s = MaterialSeries(material, t, np.ascontiguousarray(measured), np.ascontiguousarray(f_ext),
-                           None if true_state is None else np.ascontiguousarray(true_state))
-        s.validate()
-        series.append(s)
-    sha, files = _sha256_files(bag.file_paths)
-    source = {'kind': 'bag', 'path': str(Path(path).resolve()), 'sha256': sha, 'files': files,
-              'onset_ns': onsets,
-              'recovered': bag.recovered, 'notes': notes, 'dropped': drops.counts,
-              'on_invalid': on_invalid, 'library': bag.library,
-              'ros_distro': bag.metadata.ros_distro if bag.metadata else None}
-    for key, label in (('noise', 'noise'), ('source', 'dataset')):
-        text = custom.get(CUSTOM_PREFIX + key)
-        if text:
-            try:
-                source[label] = json.loads(text)
-            except ValueError:
-                source[label] = text
-    return ContactData(series, source)
+    return order
+
+
+class _ReadSeries(NamedTuple):
+    material: Material
+    series: MaterialSeries
+    onset_ns: int
+
+
+def _descriptor_of(bag: BagReader, mat: str, raw) -> Material:
+    dtopic = topic_name(mat, 'descriptor')
+    decoder = bag.decoder(dtopic)
+    descs = [material_from_descriptor(decoder(d), dtopic) for d in raw[dtopic]]
+    material = descs[0]
+    if material.name != mat:
+        raise ValueError(f'{dtopic}: descriptor names material {material.name!r}, not {mat!r}')
+    if any(d != material for d in descs[1:]):
+        raise ValueError(f'{dtopic}: conflicting descriptor messages for material {mat!r}')
+    return material
+
+
+def _material_series(bag: BagReader, mat: str, raw, drops: '_Drops', notes: List[str]
+                     ) -> _ReadSeries:
+    """One material's series: measured_state and applied_force paired by stamp, cleaned; the
+    ground truth when it covers every kept sample."""
+    material = _descriptor_of(bag, mat, raw)
+    mtopic, ftopic = topic_name(mat, 'measured_state'), topic_name(mat, 'applied_force')
+    ms, mv = decode_joint_states(raw[mtopic], STATE_NAMES, mtopic)
+    fs, fforce, _ = decode_wrenches(raw[ftopic], ftopic)
+    ms, mv = _clean(mat, mtopic, ms, mv, drops)
+    fs, fz = _clean(mat, ftopic, fs, fforce[:, 2:3], drops)
+    common, mi, fi = np.intersect1d(ms, fs, assume_unique=True, return_indices=True)
+    um = np.ones(len(ms), bool)
+    um[mi] = False
+    uf = np.ones(len(fs), bool)
+    uf[fi] = False
+    drops.handle(mat, mtopic, 'no applied_force sample at the same stamp', um, ms, always_drop=True)
+    drops.handle(mat, ftopic, 'no measured_state sample at the same stamp', uf, fs, always_drop=True)
+    if len(common) == 0:
+        raise ValueError(f'bag {bag.path}: material {mat!r} has no measured_state sample '
+                         'with an applied_force sample of the same stamp')
+    true_state = None
+    ttopic = topic_name(mat, 'true_state')
+    if raw.get(ttopic):
+        ts, tv = decode_joint_states(raw[ttopic], STATE_NAMES, ttopic)
+        ts, tv = _clean(mat, ttopic, ts, tv, drops)
+        _, ci, ti = np.intersect1d(common, ts, assume_unique=True, return_indices=True)
+        if len(ci) == len(common):
+            true_state = np.ascontiguousarray(tv[ti])
+        else:
+            notes.append(f'{ttopic}: covers {len(ci)} of {len(common)} samples: ignored')
+            LOG.warning('%s', notes[-1])
+    t = (common - common[0]).astype(np.float64) / 1e9
+    s = MaterialSeries(material, t, np.ascontiguousarray(mv[mi]), np.ascontiguousarray(fz[fi, 0]),
+                       true_state)
+    s.validate()
+    return _ReadSeries(material, s, int(common[0]))

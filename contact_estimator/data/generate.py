@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 from typing import List, Optional
 
-from contact_estimator.config import load_yaml
+from contact_estimator.config import load_config
 from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, load_materials
 
 DEFAULT_OUT = 'contact_dataset'
@@ -70,7 +70,7 @@ def main(argv: Optional[List[str]] = None) -> int:
     from contact_estimator.data.contact_bag import write_contact_bag
     from contact_estimator.data.synthetic import synthetic_contact_data
     try:
-        cfg = load_yaml(args.config)
+        cfg = load_config('dataset', args.config)
         mats = select_materials(args.materials, args.materials_config)
         sigma = float(cfg.get('noise', {}).get('default', 0.01)) if args.noise is None \
             else float(args.noise)
@@ -100,7 +100,7 @@ def main(argv: Optional[List[str]] = None) -> int:
           f'{data.series[0].t[-1]:g} s); noise sigma={noise["sigma"]:g} mode={noise["mode"]} '
           f'seed={noise["seed"]}')
     print(f'  {len(bag.topics)} topics, {bag.message_count} messages; sha256 '
-          f'{next(iter(bag.sha256().values()))[:16]}...')
+          f'{bag.digest()[0][:16]}...')
     return 0
 
 

@@ -3,7 +3,7 @@
 Two layers:
 - `ContactData`: per-material time series as a bag holds them (measured state, applied force and,
   for synthetic data, the ground truth). Built from the physics (`synthetic_contact_data`) or read
-  from a rosbag2 MCAP bag (`ContactData.from_bag`, via `contact_topics`).
+  from a rosbag2 MCAP bag (`data.contact_bag.read_contact_bag`).
 - `Dataset`: the protocol applied to a ContactData (deterministic by seed): flat sample arrays for
   train / val / test over the training materials, the held-out (zero-shot) materials, and the full
   time grids every physics model may use as collocation points.
@@ -13,10 +13,9 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from contact_estimator.config import load_yaml
 from contact_estimator.data.series import ContactData
 from contact_estimator.data.synthetic import add_noise
-from contact_estimator.physics.lugre import contact_forces
+from contact_estimator.physics.lugre import CONE_EPSILON, contact_forces
 from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, Material
 
 DENSITIES = ('dense', 'sparse')
@@ -62,6 +61,8 @@ class Dataset:
     collocation: Samples               # every timestamp of every material (labels unused)
     condition: Dict                    # density, noise, scope, seed, counts, ...
     source: Dict = field(default_factory=dict)
+    mass: float = 1.0                  # of the data (ContactData.mass)
+    cone_epsilon: float = CONE_EPSILON
 
     @property
     def train_materials(self) -> List[Material]:
@@ -80,9 +81,10 @@ class Dataset:
 
 
 def build_dataset(data: ContactData, density: str = 'dense', noise_sigma: Optional[float] = None,
-                  scope: str = 'interp', seed: int = 0, dataset_cfg: dict = None,
+                  scope: str = 'interp', seed: int = 0, *, dataset_cfg: dict,
                   noise_mode: str = None) -> Dataset:
-    """Apply the protocol to contact data.
+    """Apply the protocol of a resolved dataset config (split, sparse factor, split time, noise
+    mode) to contact data.
 
     noise_sigma None: use the recorded measurements as they are. A number: draw fresh measurement
     noise of that level on the ground truth (requires true_state; synthetic data and bags written by
@@ -92,7 +94,7 @@ def build_dataset(data: ContactData, density: str = 'dense', noise_sigma: Option
         raise ValueError(f'density must be one of {DENSITIES}, got {density!r}')
     if scope not in SCOPES:
         raise ValueError(f'scope must be one of {SCOPES}, got {scope!r}')
-    cfg = load_yaml('dataset') if dataset_cfg is None else dataset_cfg
+    cfg = dataset_cfg
     split_cfg, scope_cfg = cfg.get('split', {}), cfg.get('scope', {})
     noise_mode = noise_mode or cfg.get('noise', {}).get('mode', 'relative')
     f_train, f_val = float(split_cfg.get('train', 0.7)), float(split_cfg.get('val', 0.15))
@@ -143,4 +145,4 @@ def build_dataset(data: ContactData, density: str = 'dense', noise_sigma: Option
                  'n_train': len(train_s), 'n_val': len(val_s), 'n_test': len(test_s),
                  'n_zero_shot': len(zero_s), 'per_material': counts}
     return Dataset(materials, train_s, val_s, test_s, zero_s, Samples.concat(coll), condition,
-                   dict(data.source))
+                   dict(data.source), mass=data.mass, cone_epsilon=data.cone_epsilon)

@@ -4,7 +4,8 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
-from contact_estimator.physics.materials import Material
+from contact_estimator.physics.lugre import CONE_EPSILON
+from contact_estimator.physics.materials import Material, index_of
 
 
 @dataclass
@@ -37,24 +38,21 @@ class MaterialSeries:
 
 @dataclass
 class ContactData:
+    """The contact streams of several materials, with the physical constants that belong to them:
+    the effective mass m of the dynamics [kg] (the paper does not state it; 1.0 is the project's
+    documented choice in config/dataset.yaml) and the cone-violation tolerance [N]."""
     series: List[MaterialSeries]
     source: Dict = field(default_factory=dict)   # provenance: kind, path, sha256, noise, ...
+    mass: float = 1.0
+    cone_epsilon: float = CONE_EPSILON
 
     @property
     def materials(self) -> List[Material]:
         return [s.material for s in self.series]
 
     def get(self, name: str) -> MaterialSeries:
-        for s in self.series:
-            if s.material.name == name:
-                return s
-        raise KeyError(f'material {name!r} not in contact data; have {[m.name for m in self.materials]}')
+        return self.series[index_of(self.materials, name)]
 
     def validate(self) -> None:
         for s in self.series:
             s.validate()
-
-    @classmethod
-    def from_bag(cls, path, **kwargs) -> 'ContactData':
-        from contact_estimator.data.contact_bag import read_contact_bag
-        return read_contact_bag(path, **kwargs)

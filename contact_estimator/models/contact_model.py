@@ -29,11 +29,12 @@ import torch
 from contact_estimator import __version__
 from contact_estimator.config import config_hash
 from contact_estimator.models.networks import ContactNet
-from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
+from contact_estimator.models.recovery import ude_recovery
+from contact_estimator.physics.lugre import CONE_EPSILON
+from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material, lookup
 
 FORMAT = 'contact_estimator.model'
 FORMAT_VERSION = 1
-CONE_EPSILON = 0.01
 
 
 @dataclass
@@ -76,6 +77,18 @@ def _numpy_layers(seq: torch.nn.Sequential):
                 raise ValueError(f'no numpy path for activation {name}')
             layers[-1][2] = _NP_ACT[name]
     return layers
+
+
+def _numpy_state_net(npd: dict, phi, pre, scale):
+    """The state net on Fourier features `phi` ((11,) or (N, 11)) with the material's cached
+    first-layer term `pre` and output `scale`: the one numpy forward of the net."""
+    layers = npd['state']
+    h = layers[0][2](phi @ npd['w1_time'] + pre)
+    for w, b, act in layers[1:]:
+        h = h @ w + b
+        if act is not None:
+            h = act(h)
+    return h * scale
 
 
 def flatten(d, prefix=''):
@@ -132,10 +145,7 @@ class ContactModel:
 
     # ------------------------------------------------------------------ material handling
     def material(self, name: str) -> Material:
-        for m in self.materials:
-            if m.name == name:
-                return m
-        raise KeyError(f'material {name!r} not in the model table {[m.name for m in self.materials]}')
+        return lookup(self.materials, name)
 
     def _resolve(self, material) -> np.ndarray:
         if isinstance(material, str):
@@ -190,13 +200,7 @@ class ContactModel:
         tt = np.float32(t)
         wt = npd['omegas'] * tt
         phi = np.concatenate(((tt / npd['t_scale'],), np.sin(wt), np.cos(wt)))
-        layers = npd['state']
-        h = layers[0][2](phi @ npd['w1_time'] + terms[3])
-        for w, b, act in layers[1:]:
-            h = h @ w + b
-            if act is not None:
-                h = act(h)
-        return (h * terms[2]).astype(np.float32, copy=False)
+        return _numpy_state_net(npd, phi, terms[3], terms[2]).astype(np.float32, copy=False)
 
     def _state(self, terms, t, backend):
         if backend == 'numpy' and isinstance(t, (float, int, np.floating)):
@@ -210,13 +214,7 @@ class ContactModel:
             npd = self._np
             wt = t_arr[:, None] * npd['omegas']
             phi = np.concatenate([t_arr[:, None] / npd['t_scale'], np.sin(wt), np.cos(wt)], axis=1)
-            layers = npd['state']
-            h = layers[0][2](phi @ npd['w1_time'] + pre)
-            for w, b, act in layers[1:]:
-                h = h @ w + b
-                if act is not None:
-                    h = act(h)
-            state = h * scale
+            state = _numpy_state_net(npd, phi, pre, scale)
         elif backend == 'torch':
             with torch.no_grad():
                 tt = torch.from_numpy(t_arr)
@@ -243,19 +241,6 @@ class ContactModel:
         return Prediction(state[..., 0], state[..., 1], state[..., 2], f_n, f_t,
                           abs_fn_mu - abs_ft, abs_ft <= abs_fn_mu + np.float32(CONE_EPSILON))
 
-    def state_nmae(self, materials: List[Material], samples) -> Optional[np.ndarray]:
-        """Per-channel (delta, v, z) MAE / std of the ground truth, per material of `samples`
-        (Samples with y_true; material_index into `materials`), averaged over those materials.
-        None when `samples` is empty."""
-        errs = []
-        for i, mat in enumerate(materials):
-            sel = samples.material_index == i
-            if np.any(sel):
-                truth = samples.y_true[sel]
-                pred = self.predict_state(mat, samples.t[sel])
-                errs.append(np.mean(np.abs(pred - truth), axis=0) / np.std(truth, axis=0))
-        return np.mean(errs, axis=0) if errs else None
-
     # ------------------------------------------------------------------ UDE
     def _require_ude(self):
         if self.net.g is None:
@@ -277,23 +262,20 @@ class ContactModel:
         return out
 
     def recover_c_n(self, material, v_min: float = None, v_max: float = None, n: int = None) -> dict:
-        """c_n_hat = least-squares slope of g(v) vs v (through 0) on [v_min, v_max]; and a v + b v^2 + c v^3."""
+        """`models.recovery.ude_recovery` of this UDE's g(v) on [v_min, v_max] (default: the
+        config's `recovery` range), with the material's name and true c_n when it is known."""
         rec = self.config.get('recovery', {})
         v_min = float(rec.get('v_min', -0.3) if v_min is None else v_min)
         v_max = float(rec.get('v_max', 0.3) if v_max is None else v_max)
         n = int(rec.get('n', 61) if n is None else n)
         v = np.linspace(v_min, v_max, n)
-        g = self.ude_g(material, v).astype(np.float64)
-        slope = float(np.dot(g, v) / np.dot(v, v))
-        basis = np.stack([v, v ** 2, v ** 3], axis=1)
-        (a, b, c), *_ = np.linalg.lstsq(basis, g, rcond=None)
-        out = {'c_n_hat': slope, 'cubic': {'a': float(a), 'b': float(b), 'c': float(c)},
-               'v_range': [v_min, v_max]}
         if isinstance(material, str):
             material = self.material(material)
-        if isinstance(material, Material):
-            out.update(material=material.name, c_n_true=material.c_n,
-                       rel_error=abs(slope - material.c_n) / material.c_n)
+        known = isinstance(material, Material)
+        out = ude_recovery(v, self.ude_g(material, v), material.c_n if known else None)
+        out['v_range'] = [v_min, v_max]
+        if known:
+            out.update(material=material.name, c_n_true=material.c_n)
         return out
 
     # ------------------------------------------------------------------ checkpoints

@@ -1,12 +1,8 @@
-"""Physics residuals of the reduced LuGre model, the friction-cone penalty and adaptive weights.
+"""Training-side physics terms: the friction-cone penalty and the adaptive residual weights (torch).
 
-Residuals at a collocation time t, with derivatives by second-order central differences
-(the state evaluated at t - dt, t, t + dt; dt = 0.01 s by default):
-    R1 = d delta/dt - v
-    R2 = m dv/dt + c_n v + k delta - F_ext          (UDE: c_n v replaced by g_theta(v, e))
-    R3 = dz/dt - v + |v| z / v_s
-All functions accept torch tensors (and numpy arrays / floats, via torch.as_tensor) and broadcast
-per-row material parameters. The truncation error of the difference quotient is dt^2/6 * y'''.
+The residuals themselves (R1, R2, R3 by central differences) are `physics.lugre.lugre_residuals`,
+one implementation for numpy and torch. These functions accept torch tensors (and numpy arrays /
+floats, via torch.as_tensor) and broadcast per-row material parameters.
 """
 from dataclasses import dataclass, field
 from typing import Dict, Optional
@@ -18,28 +14,6 @@ RESIDUAL_NAMES = ('r1', 'r2', 'r3')
 
 def _t(x):
     return x if isinstance(x, torch.Tensor) else torch.as_tensor(x)
-
-
-def central_difference(y_plus, y_minus, dt: float):
-    """(y(t + dt) - y(t - dt)) / (2 dt): second-order accurate first derivative."""
-    return (_t(y_plus) - _t(y_minus)) / (2.0 * dt)
-
-
-def lugre_residuals(state_minus, state, state_plus, dt, k, c_n, v_s, mass, f_ext, damping=None):
-    """(R1, R2, R3), each (N,), for states (N, 3) at t - dt, t, t + dt.
-
-    `damping` (N,) replaces the c_n v term of R2 when given (the UDE's g_theta(v, e)); c_n is then
-    ignored (pass None).
-    """
-    state_minus, state, state_plus = _t(state_minus), _t(state), _t(state_plus)
-    d = central_difference(state_plus, state_minus, dt)
-    delta, v, z = state[:, 0], state[:, 1], state[:, 2]
-    k, v_s, f_ext = _t(k), _t(v_s), _t(f_ext)
-    damp = _t(damping) if damping is not None else _t(c_n) * v
-    r1 = d[:, 0] - v
-    r2 = mass * d[:, 1] + damp + k * delta - f_ext
-    r3 = d[:, 2] - v + torch.abs(v) * z / v_s
-    return r1, r2, r3
 
 
 def cone_penalty(f_n, f_t, mu, lambda_friction=1.5, lambda_neg=0.02, lambda_ineq=0.5):

@@ -11,12 +11,13 @@ from typing import List, Sequence
 
 import numpy as np
 
-from contact_estimator.config import load_yaml
 from contact_estimator.physics.forcing import Forcing
-from contact_estimator.physics.materials import Material
+from contact_estimator.physics.materials import PARAMETER_KEYS, Material, index_of
 from contact_estimator.physics.ode_solver import Solution, solve_tsit5
 
 STATE_NAMES = ('delta', 'v', 'z')
+# Coulomb-cone violation tolerance [N]: |F_t| > mu |F_n| + epsilon (the paper's rule); data carry their own
+CONE_EPSILON = 0.01
 
 
 @dataclass(frozen=True)
@@ -30,11 +31,11 @@ class PhysicsConfig:
     atol: float = 1e-8
     max_steps: int = 200000
     initial_state: tuple = (0.0, 0.0, 0.0)
-    cone_epsilon: float = 0.01
+    cone_epsilon: float = CONE_EPSILON
 
     @classmethod
-    def from_config(cls, cfg=None) -> 'PhysicsConfig':
-        cfg = load_yaml('dataset') if cfg is None else cfg
+    def from_config(cls, cfg: dict) -> 'PhysicsConfig':
+        """From a resolved dataset config (config.load_config('dataset'))."""
         phys, time, solver = cfg.get('physics', {}), cfg.get('time', {}), cfg.get('solver', {})
         return cls(mass=float(phys.get('mass', 1.0)),
                    forcing=Forcing.from_config(cfg['forcing']) if 'forcing' in cfg else Forcing(),
@@ -43,7 +44,7 @@ class PhysicsConfig:
                    atol=float(solver.get('atol', 1e-8)),
                    max_steps=int(solver.get('max_steps', 200000)),
                    initial_state=tuple(float(x) for x in phys.get('initial_state', (0, 0, 0))),
-                   cone_epsilon=float(phys.get('cone_epsilon', 0.01)))
+                   cone_epsilon=float(phys.get('cone_epsilon', CONE_EPSILON)))
 
     def time_grid(self) -> np.ndarray:
         n = int(round((self.t_end - self.t_start) / self.dt)) + 1
@@ -53,7 +54,7 @@ class PhysicsConfig:
 def material_arrays(materials: Sequence[Material]):
     """Column arrays (k, c_n, sigma0, mu, v_s), each of shape (n_materials,)."""
     return tuple(np.array([getattr(m, key) for m in materials], dtype=np.float64)
-                 for key in ('k', 'c_n', 'sigma0', 'mu', 'v_s'))
+                 for key in PARAMETER_KEYS)
 
 
 def lugre_rhs(t, y, k, c_n, v_s, mass, forcing):
@@ -69,12 +70,36 @@ def contact_forces(state, k, sigma0):
     return k * state[..., 0], sigma0 * state[..., 2]
 
 
+def central_difference(x_minus, x_plus, dt: float):
+    """(x(t + dt) - x(t - dt)) / (2 dt): second-order accurate first derivative (numpy or torch)."""
+    return (x_plus - x_minus) / (2.0 * dt)
+
+
+def lugre_residuals(state_minus, state, state_plus, dt, k, c_n, v_s, mass, f_ext, damping=None):
+    """Physics residuals (R1, R2, R3), each (N,), of states (N, 3) at t - dt, t, t + dt:
+
+        R1 = d delta/dt - v,   R2 = m dv/dt + c_n v + k delta - F_ext,   R3 = dz/dt - v + |v| z / v_s
+
+    with derivatives by central differences (truncation error dt^2/6 times the third derivative).
+    The one implementation, for numpy arrays and torch tensors alike (pass one kind; parameters per
+    row or scalar). `damping` (N,) replaces the c_n v term of R2 when given (the UDE's
+    g_theta(v, e); c_n is then unused).
+    """
+    d = central_difference(state_minus, state_plus, dt)
+    delta, v, z = state[:, 0], state[:, 1], state[:, 2]
+    damp = c_n * v if damping is None else damping
+    r1 = d[:, 0] - v
+    r2 = mass * d[:, 1] + damp + k * delta - f_ext
+    r3 = d[:, 2] - v + abs(v) * z / v_s
+    return r1, r2, r3
+
+
 def cone_margin(f_n, f_t, mu):
     """mu |F_n| - |F_t|: >= 0 inside the Coulomb cone."""
     return mu * np.abs(f_n) - np.abs(f_t)
 
 
-def cone_violation(f_n, f_t, mu, epsilon=0.01):
+def cone_violation(f_n, f_t, mu, epsilon=CONE_EPSILON):
     """True where |F_t| > mu |F_n| + epsilon (the study's violation rule)."""
     return np.abs(f_t) > mu * np.abs(f_n) + epsilon
 
@@ -91,15 +116,11 @@ class Trajectories:
     solution: Solution
 
     def index(self, name: str) -> int:
-        for i, m in enumerate(self.materials):
-            if m.name == name:
-                return i
-        raise KeyError(f'material {name!r} not in trajectories')
+        return index_of(self.materials, name)
 
 
-def simulate(materials: Sequence[Material], cfg: PhysicsConfig = None, t_eval=None) -> Trajectories:
+def simulate(materials: Sequence[Material], cfg: PhysicsConfig, t_eval=None) -> Trajectories:
     """Integrate all materials at once (batched adaptive Tsit5, float64)."""
-    cfg = cfg or PhysicsConfig.from_config()
     materials = list(materials)
     t = cfg.time_grid() if t_eval is None else np.asarray(t_eval, dtype=np.float64)
     k, c_n, sigma0, _mu, v_s = material_arrays(materials)

@@ -1,6 +1,6 @@
 """The material table: LuGre contact parameters of each material and its study split."""
 from dataclasses import asdict, dataclass
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -10,6 +10,8 @@ TRAIN = 'train'
 ZERO_SHOT = 'zero_shot'
 # Parameters a model may see (c_n is deliberately excluded: the UDE must discover it).
 DESCRIPTOR_KEYS = ('k', 'sigma0', 'mu', 'v_s')
+# Every physical parameter of a material, in table order.
+PARAMETER_KEYS = ('k', 'c_n', 'sigma0', 'mu', 'v_s')
 
 
 @dataclass(frozen=True)
@@ -32,18 +34,17 @@ class Material:
 
     @classmethod
     def from_dict(cls, d: dict) -> 'Material':
-        missing = [key for key in ('name', 'k', 'c_n', 'sigma0', 'mu', 'v_s') if key not in d]
+        missing = [key for key in ('name',) + PARAMETER_KEYS if key not in d]
         if missing:
             raise ValueError(f'material entry {d!r} lacks {missing}')
-        for key in ('k', 'c_n', 'sigma0', 'mu', 'v_s'):
+        for key in PARAMETER_KEYS:
             value = float(d[key])
             if not np.isfinite(value) or value <= 0:
                 raise ValueError(f'material {d["name"]!r}: {key} must be finite and > 0, got {value}')
         split = d.get('split', TRAIN)
         if split not in (TRAIN, ZERO_SHOT):
             raise ValueError(f'material {d["name"]!r}: split must be {TRAIN!r} or {ZERO_SHOT!r}')
-        return cls(name=str(d['name']), k=float(d['k']), c_n=float(d['c_n']),
-                   sigma0=float(d['sigma0']), mu=float(d['mu']), v_s=float(d['v_s']),
+        return cls(name=str(d['name']), **{key: float(d[key]) for key in PARAMETER_KEYS},
                    split=split, id=d.get('id'))
 
 
@@ -58,12 +59,18 @@ def load_materials(path='materials') -> List[Material]:
     return mats
 
 
-def by_name(materials: List[Material]) -> Dict[str, Material]:
+def by_name(materials: Sequence[Material]) -> Dict[str, Material]:
     return {m.name: m for m in materials}
 
 
-def lookup(materials: List[Material], name: str) -> Material:
-    table = by_name(materials)
-    if name not in table:
-        raise KeyError(f'unknown material {name!r}; known: {sorted(table)}')
-    return table[name]
+def index_of(materials: Sequence[Material], name: str) -> int:
+    """Position of material `name` in `materials` (KeyError naming the known ones): the one lookup
+    by name of the package (`lookup` returns the material itself)."""
+    for i, m in enumerate(materials):
+        if m.name == name:
+            return i
+    raise KeyError(f'unknown material {name!r}; known: {sorted(m.name for m in materials)}')
+
+
+def lookup(materials: Sequence[Material], name: str) -> Material:
+    return materials[index_of(materials, name)]

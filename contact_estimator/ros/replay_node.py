@@ -118,8 +118,8 @@ class SyntheticSource:
                  descriptor_status(s.material)) for s in self.data.series]
 
     def events(self) -> Iterator[Event]:
-        from contact_estimator.physics.lugre import contact_forces
         from contact_estimator.data.topics import DEFAULT_ONSET_NS
+        from contact_estimator.physics.lugre import contact_forces
         from contact_estimator.ros.messages import (
             contact_topic,
             joint_state,

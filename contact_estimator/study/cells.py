@@ -8,36 +8,29 @@ from typing import List
 import numpy as np
 
 from contact_estimator import __version__
-from contact_estimator.config import config_hash, deep_update, load_yaml
+from contact_estimator.config import config_hash, load_config
 from contact_estimator.physics.materials import load_materials
-from contact_estimator.training.config import PHYSICS_METHODS
+from contact_estimator.training.config import COLLOCATIONS, METHODS, PHYSICS_METHODS
 
 
 # ----------------------------------------------------------------------------- configuration
 def load_study_config(path=None, quick: bool = False) -> dict:
-    cfg = load_yaml(path or 'study')
-    base = cfg.pop('extends', None)
-    if base:                 # a variant study: the named config, with this file merged on top
-        cfg = deep_update(load_study_config(base, quick=False), cfg)
-        cfg.pop('quick', None)
-    quick_cfg = cfg.pop('quick', None) or {}
-    if quick:
-        cfg = deep_update(cfg, quick_cfg)
+    """config/study.yaml, then the variant or overrides file `path`, then (quick) the
+    config/study.quick.yaml variant; unknown keys are refused (config.load_config)."""
+    cfg = load_config('study', path, 'study.quick' if quick else None)
     cfg['quick'] = bool(quick)
-    for key in ('grid', 'training', 'evaluation'):
-        if key not in cfg:
-            raise ValueError(f'study config lacks the "{key}" section')
     grid = cfg['grid']
     for key in ('densities', 'noise', 'scopes', 'methods', 'seeds'):
         if not grid.get(key):
             raise ValueError(f'study config grid.{key} must be a non-empty list')
-    bad = sorted(set(grid['methods']) - {'data', 'pinn', 'pinn_penalty'})
+    grid_methods = [m for m in METHODS if m != 'ude']
+    bad = sorted(set(grid['methods']) - set(grid_methods))
     if bad:
-        raise ValueError(f'study config grid.methods: unknown {bad} (data, pinn, pinn_penalty; '
+        raise ValueError(f'study config grid.methods: unknown {bad} ({", ".join(grid_methods)}; '
                          'the UDE has its own "ude" section)')
-    bad = sorted(set(grid.get('collocation', ['paper'])) - {'paper', 'dense'})
+    bad = sorted(set(grid.get('collocation', ['paper'])) - set(COLLOCATIONS))
     if bad:
-        raise ValueError(f'study config grid.collocation: unknown {bad} (paper, dense)')
+        raise ValueError(f'study config grid.collocation: unknown {bad} ({", ".join(COLLOCATIONS)})')
     return cfg
 
 
@@ -98,7 +91,7 @@ def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> d
 
 def study_hash(cfg: dict):
     """(config hash, resolved training config, dataset config, materials) of a study config."""
-    dataset_cfg = load_yaml(cfg.get('dataset_config', 'dataset'))
+    dataset_cfg = load_config('dataset', cfg.get('dataset_config'))
     materials = load_materials(cfg.get('materials_config', 'materials'))
     training_cfg = resolve_training_config(cfg['training'])
     return (config_hash(hash_basis(cfg, training_cfg, dataset_cfg, materials)), training_cfg,

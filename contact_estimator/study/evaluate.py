@@ -3,6 +3,8 @@ from typing import Dict, Optional
 
 import numpy as np
 
+from contact_estimator.models.recovery import ude_recovery
+from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.physics.materials import ZERO_SHOT
 from contact_estimator.study.cells import is_figure_cell
 
@@ -26,14 +28,11 @@ def _groups(samples):
 
 def evaluate_model(model, ds, data, phys, cell: dict, cfg: dict):
     """Metric records [(metric, value, material)] and figure arrays of one trained model."""
-    import torch
-
-    from contact_estimator.models import residuals
     from contact_estimator.study import metrics
     ev = cfg['evaluation']
-    dt, eps = float(ev.get('residual_dt', 0.01)), float(ev.get('cone_epsilon', 0.01))
+    dt, eps = float(ev.get('residual_dt', 0.01)), ds.cone_epsilon
     mats = ds.materials
-    truth_std = {s.material.name: np.std(s.true_state, axis=0) for s in data.series}
+    truth_std = metrics.truth_scales(ds)
     recs = []
 
     def add(metric, value, material=None):
@@ -48,13 +47,10 @@ def evaluate_model(model, ds, data, phys, cell: dict, cfg: dict):
             t, truth = samples.t[mask], samples.y_true[mask]
             pred = predict_channels(model, mat, t)
             pm, pp = predict_channels(model, mat, t - dt), predict_channels(model, mat, t + dt)
-            with torch.no_grad():
-                r = residuals.lugre_residuals(
-                    torch.as_tensor(_state(pm)), torch.as_tensor(_state(pred)),
-                    torch.as_tensor(_state(pp)), dt, mat.k, mat.c_n, mat.v_s, phys.mass,
-                    torch.as_tensor(np.asarray(phys.forcing(t), dtype=np.float64)))
+            r = lugre_residuals(_state(pm), _state(pred), _state(pp), dt, mat.k, mat.c_n, mat.v_s,
+                                ds.mass, np.asarray(phys.forcing(t), dtype=np.float64))
             for name, arr in zip(('r1', 'r2', 'r3'), r):
-                cols[name].append(arr.numpy())
+                cols[name].append(arr)
             n = len(t)
             cols['pd'].append(pred['delta'])
             cols['pv'].append(pred['v'])
@@ -119,7 +115,7 @@ def evaluate_model(model, ds, data, phys, cell: dict, cfg: dict):
         for mat in mats:
             g = np.asarray(model.ude_g(mat, v), dtype=np.float64).ravel()
             g_all.append(g)
-            for key, val in metrics.ude_recovery(v, g, mat.c_n).items():
+            for key, val in ude_recovery(v, g, mat.c_n).items():
                 add(f'ude_{key}', val, mat.name)
         arrays['ude_v'] = v.astype(np.float32)
         arrays['ude_g'] = np.stack(g_all).astype(np.float32)

@@ -6,7 +6,6 @@ writes a self-describing checkpoint (weights, config, material table, scalers, m
 with the bag path and its sha256, package version).
 """
 import argparse
-import hashlib
 import logging
 import sys
 import time
@@ -15,20 +14,6 @@ from pathlib import Path
 from contact_estimator import __version__
 
 EXIT_BAD_INPUT = 2
-
-
-def bag_sha256(path) -> str:
-    """sha256 over a bag's files (name and content, sorted) or over a single file."""
-    path = Path(path)
-    h = hashlib.sha256()
-    files = sorted(p for p in path.rglob('*') if p.is_file()) if path.is_dir() else [path]
-    for f in files:
-        h.update(str(f.relative_to(path) if path.is_dir() else f.name).encode())
-        h.update(b'\0')
-        with open(f, 'rb') as fh:
-            for chunk in iter(lambda: fh.read(1 << 20), b''):
-                h.update(chunk)
-    return h.hexdigest()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -105,20 +90,16 @@ def main(argv=None) -> int:
 
 
 def _run(args) -> int:
-    from contact_estimator.config import load_yaml
+    from contact_estimator.config import load_config
+    from contact_estimator.data.contact_bag import read_contact_bag
     from contact_estimator.data.protocol import build_dataset
-    from contact_estimator.data.series import ContactData
     from contact_estimator.data.synthetic import synthetic_contact_data
     from contact_estimator.training.config import training_config
     from contact_estimator.training.trainer import train_model
     if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
-    dataset_cfg = load_yaml(args.dataset_config or 'dataset')
+    dataset_cfg = load_config('dataset', args.dataset_config)
     cfg = training_config(args.preset, path=args.config, overrides=parse_overrides(args.set))
-    phys = cfg.setdefault('loss', {}).setdefault('physics', {})
-    if args.dataset_config and phys.get('mass') is None:
-        # the residuals must use the mass of the data's own protocol file
-        phys['mass'] = float(dataset_cfg.get('physics', {}).get('mass', 1.0))
     if args.threads is not None:
         cfg.setdefault('runtime', {})['threads'] = int(args.threads)
     collocation = args.collocation or cfg.get('collocation', {}).get('default', 'paper')
@@ -127,18 +108,18 @@ def _run(args) -> int:
         bag = Path(args.bag)
         if not bag.exists():
             raise FileNotFoundError(f'bag not found: {bag}')
-        data = ContactData.from_bag(bag, on_invalid=args.on_invalid)
-        dropped = data.source.get('dropped') if isinstance(data.source, dict) else None
+        data = read_contact_bag(bag, on_invalid=args.on_invalid, physics=dataset_cfg.get('physics'))
+        dropped = data.source.get('dropped')
         if dropped:
             logging.warning('dropped invalid samples while reading %s: %s', bag, dropped)
-        provenance = {'kind': 'bag', 'bag_path': str(bag.resolve()), 'bag_sha256': bag_sha256(bag),
-                      'reader_source': data.source}
+        provenance = dict(data.source)      # kind 'bag', path, sha256 of the MCAP files, ...
     else:
         from contact_estimator.physics.materials import load_materials
         data = synthetic_contact_data(load_materials(), dataset_cfg)
         provenance = {'kind': 'synthetic', 'source': data.source}
     data.validate()
-    dataset = build_dataset(data, args.density, args.noise, args.scope, args.seed, dataset_cfg)
+    dataset = build_dataset(data, args.density, args.noise, args.scope, args.seed,
+                            dataset_cfg=dataset_cfg)
     logging.info('data: %d materials, %d train / %d val / %d test samples (%.1fs)',
                  len(dataset.materials), len(dataset.train), len(dataset.val), len(dataset.test),
                  time.perf_counter() - t0)

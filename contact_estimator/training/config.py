@@ -1,43 +1,30 @@
-"""Training configuration: the resolved config of config/training.yaml (+ preset, overrides), method lists."""
+"""Training configuration: config/training.yaml resolved with a preset, a user file and overrides;
+the method and collocation lists."""
 from typing import Optional, Union
 
-from contact_estimator.config import deep_update, load_yaml
+from contact_estimator.config import load_config
 
 METHODS = ('data', 'pinn', 'pinn_penalty', 'ude')
-
-
+PHYSICS_METHODS = ('pinn', 'pinn_penalty', 'ude')
 COLLOCATIONS = ('paper', 'dense')
-
-
+# 'paper' is config/training.yaml itself; every other preset is the variant config/training.<name>.yaml
 PRESETS = ('paper', 'demo', 'quick')
 
 
-PHYSICS_METHODS = ('pinn', 'pinn_penalty', 'ude')
-
-
-# ---------------------------------------------------------------------------------- config
 def training_config(preset: Optional[str] = None, path=None, overrides: Optional[dict] = None) -> dict:
-    """Resolved training config: base of `path` (default config/training.yaml) + preset + overrides."""
-    raw = load_yaml(path or 'training')
-    presets = raw.pop('presets', {}) or {}
-    if preset is not None:
-        if preset not in presets:
-            raise ValueError(f'unknown training preset {preset!r}; known: {sorted(presets)}')
-        raw = deep_update(raw, presets[preset])
-        raw['preset'] = preset
-    else:
-        raw.setdefault('preset', 'paper')
-    return deep_update(raw, overrides or {})
+    """config/training.yaml, then the preset's variant (None or 'paper': none), then the user's
+    file `path` (overrides of the default, or a variant with `extends:`), then `overrides`; an
+    unknown key anywhere is a ConfigKeyError naming it."""
+    if preset not in (None, 'paper') and preset not in PRESETS:
+        raise ValueError(f'unknown training preset {preset!r}; known: {list(PRESETS)}')
+    variant = None if preset in (None, 'paper') else f'training.{preset}'
+    return load_config('training', variant, path, overrides=overrides)
 
 
 def resolve_config(train_cfg: Union[None, str, dict]) -> dict:
-    """Accepts None (paper preset), a preset name, or a (possibly partial) config dict."""
-    if train_cfg is None:
-        return training_config('paper')
-    if isinstance(train_cfg, str):
+    """Accepts None (paper preset), a preset name, or a (possibly partial) config dict whose
+    optional `preset` names the preset it overrides."""
+    if train_cfg is None or isinstance(train_cfg, str):
         return training_config(train_cfg)
     cfg = dict(train_cfg)
-    preset = cfg.pop('preset', None)
-    presets = cfg.pop('presets', None)
-    base = training_config(preset if preset in (presets or {}) or preset in PRESETS else None)
-    return deep_update(base, cfg)
+    return training_config(cfg.pop('preset', None), overrides=cfg)

@@ -4,24 +4,16 @@ from typing import Dict, Optional
 import numpy as np
 import torch
 
-from contact_estimator.config import load_yaml
 from contact_estimator.data.protocol import Dataset
 from contact_estimator.models.networks import ContactNet
 from contact_estimator.models.residuals import (
     RESIDUAL_NAMES,
     AdaptiveResidualWeights,
     cone_penalty,
-    lugre_residuals,
 )
+from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.training.batches import Rows, StencilPlan
 from contact_estimator.training.config import COLLOCATIONS
-
-
-def physics_mass(cfg: dict) -> float:
-    mass = cfg.get('loss', {}).get('physics', {}).get('mass')
-    if mass is None:
-        mass = load_yaml('dataset').get('physics', {}).get('mass', 1.0)
-    return float(mass)
 
 
 class Problem:
@@ -65,7 +57,7 @@ class Problem:
             raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
         phys = cfg.get('loss', {}).get('physics', {})
         self.dt = float(phys.get('dt', 0.01))
-        self.mass = physics_mass(cfg)
+        self.mass = float(dataset.mass)      # the data's own mass (ContactData.mass)
 
 
 # ---------------------------------------------------------------------------------- losses

@@ -8,7 +8,7 @@ from contextlib import contextmanager
 import torch
 from torch import nn
 
-from contact_estimator.models.residuals import lugre_residuals
+from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.training.batches import Batches
 from contact_estimator.training.objective import Objective
 

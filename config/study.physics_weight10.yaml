@@ -3,7 +3,7 @@
 # conditions, data-only against PINN with the paper's collocation. Motivation: in the default study
 # the sparse PINN [paper] did not fit in 2 of 3 seeds (stage 1 early-stops on a plateau, and with
 # weight 100 L-BFGS stops after a failed line search). Run:
-#   contact-estimator study --config config/study_physics_weight10.yaml --out reports/physics_weight10
+#   contact-estimator study --config config/study.physics_weight10.yaml --out reports/physics_weight10
 extends: study
 label: 'sensitivity: physics loss weight 10 (default 100), interpolation, PINN [paper] vs data-only'
 grid:
