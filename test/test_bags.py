@@ -19,7 +19,7 @@ from contact_estimator.bags.metadata import (
 from contact_estimator.bags.reader import BagReader
 from contact_estimator.bags.schemas import DELIMITER, schema_for, split_schema_text
 from contact_estimator.bags.writer import BagWriter
-from contact_estimator.config import share_dir
+from contact_estimator.config import load_config, share_dir
 from contact_estimator.data import contact_bag
 from contact_estimator.data import topics as ct
 from contact_estimator.data.series import ContactData, MaterialSeries
@@ -38,7 +38,8 @@ QOS_FIELDS = ['history', 'depth', 'reliability', 'durability', 'deadline', 'life
 
 @pytest.fixture(scope='module')
 def data():
-    return synthetic_contact_data(MATERIALS, noise_sigma=0.01, noise_mode='relative', seed=0)
+    return synthetic_contact_data(MATERIALS, load_config('dataset'), noise_sigma=0.01,
+                                  noise_mode='relative', seed=0)
 
 
 @pytest.fixture(scope='module')
@@ -306,7 +307,7 @@ def test_reader_parses_metadata_version_4(real_bags_dir, tmp_path):
 def test_contact_data_from_talker_bag_names_missing_topics(real_bags_dir, tmp_path):
     for path in (real_bags_dir / 'talker.mcap', talker_dir(real_bags_dir, tmp_path)):
         with pytest.raises(ValueError) as err:
-            ContactData.from_bag(path)
+            contact_bag.read_contact_bag(path)
         text = str(err.value)
         for kind in ct.REQUIRED_KINDS:
             assert f'/contact/<material>/{kind}' in text
@@ -736,7 +737,7 @@ def test_generate_cli(tmp_path, capsys):
     assert generate.main(args) == 0
     printed = capsys.readouterr().out
     assert str(out) in printed and 'material_3[zero_shot]' in printed and 'sigma=0.02' in printed
-    data = ContactData.from_bag(out)
+    data = contact_bag.read_contact_bag(out)
     assert [s.material.name for s in data.series] == ['material_1', 'material_3']
     assert data.source['noise'] == {'sigma': 0.02, 'mode': 'absolute', 'seed': 5}
     resid = np.concatenate([s.measured - s.true_state for s in data.series])
@@ -749,7 +750,7 @@ def test_generate_cli(tmp_path, capsys):
     assert generate.main(['--out', str(tmp_path / 'x'), '--materials', 'unobtainium']) == 2
     assert generate.main(['--out', str(tmp_path / 'y'), '--materials', 'train', '--no-truth',
                           '--noise', '0']) == 0
-    train = ContactData.from_bag(tmp_path / 'y')
+    train = contact_bag.read_contact_bag(tmp_path / 'y')
     assert len(train.series) == 7 and all(s.true_state is None for s in train.series)
     with pytest.raises(SystemExit):
         generate.main(['--help'])
@@ -761,7 +762,7 @@ def test_committed_sample_bag(data):
     assert (path / 'metadata.yaml').is_file() and len(files) == 1
     size = sum(f.stat().st_size for f in files) + (path / 'metadata.yaml').stat().st_size
     assert size < 5 * 2**20, f'sample bag is {size / 2**20:.2f} MiB'
-    sample = ContactData.from_bag(path)
+    sample = contact_bag.read_contact_bag(path)
     assert sample.source['noise'] == {'sigma': 0.01, 'mode': 'relative', 'seed': 0}
     assert [s.material.name for s in sample.series] == [m.name for m in MATERIALS]
     for a, b in zip(data.series, sample.series):

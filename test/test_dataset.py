@@ -5,14 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from contact_estimator.config import load_yaml
+from contact_estimator.config import load_config
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.data.series import ContactData, MaterialSeries
 from contact_estimator.data.synthetic import noise_scale, synthetic_contact_data
 from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, load_materials
 
 MATERIALS = load_materials()
-CFG = load_yaml('dataset')
+CFG = load_config('dataset')
 CONDITIONS = list(itertools.product(('dense', 'sparse'), CFG['noise']['levels'],
                                     ('interp', 'extrap')))
 
@@ -45,7 +45,7 @@ def test_protocol_numbers_of_the_default_config(clean):
 @pytest.mark.parametrize('density,sigma,scope', CONDITIONS,
                          ids=[f'{d}-{s}-{c}' for d, s, c in CONDITIONS])
 def test_split_counts_per_condition(clean, density, sigma, scope):
-    ds = build_dataset(clean, density=density, noise_sigma=sigma, scope=scope, seed=1)
+    ds = build_dataset(clean, density=density, noise_sigma=sigma, scope=scope, seed=1, dataset_cfg=CFG)
     n_train_mats = sum(m.split == TRAIN for m in MATERIALS)
     n_zero_mats = sum(m.split == ZERO_SHOT for m in MATERIALS)
     assert n_train_mats == 7 and n_zero_mats == 3
@@ -82,7 +82,7 @@ def test_split_counts_per_condition(clean, density, sigma, scope):
 @pytest.mark.parametrize('scope', ('interp', 'extrap'))
 def test_zero_shot_materials_never_in_train_or_val(clean, scope):
     for density in ('dense', 'sparse'):
-        ds = build_dataset(clean, density=density, noise_sigma=0.01, scope=scope, seed=0)
+        ds = build_dataset(clean, density=density, noise_sigma=0.01, scope=scope, seed=0, dataset_cfg=CFG)
         names = [m.name for m in ds.materials]
         held_out = {names.index(n) for n in ('material_3', 'material_6', 'material_9')}
         for split in (ds.train, ds.val, ds.test):
@@ -112,7 +112,7 @@ def test_noise_level_and_mode(clean, mode, sigma):
     assert data.source['noise'] == {'sigma': sigma, 'mode': mode, 'seed': 3}
     # build_dataset's fresh noise follows the same law
     ds = build_dataset(clean, density='dense', noise_sigma=sigma, scope='interp', seed=5,
-                       noise_mode=mode)
+                       noise_mode=mode, dataset_cfg=CFG)
     scale = np.stack([noise_scale(c.true_state, sigma, mode) for c in clean.series])
     z = (ds.collocation.y - ds.collocation.y_true) / scale[ds.collocation.material_index]
     assert np.all(np.abs(np.std(z, axis=0) - 1.0) < 0.04)
@@ -128,18 +128,18 @@ def test_absolute_noise_swamps_z_relative_does_not(clean):
 
 def test_noise_none_uses_recorded_measurements_and_zero_is_exact(clean):
     noisy = synthetic_contact_data(MATERIALS, CFG, noise_sigma=0.02, seed=9)
-    ds = build_dataset(noisy, density='dense', noise_sigma=None, scope='interp', seed=0)
+    ds = build_dataset(noisy, density='dense', noise_sigma=None, scope='interp', seed=0, dataset_cfg=CFG)
     for idx, s in enumerate(noisy.series):
         sel = ds.collocation.material_index == idx
         np.testing.assert_array_equal(ds.collocation.y[sel], s.measured)
-    exact = build_dataset(noisy, density='dense', noise_sigma=0.0, scope='interp', seed=0)
+    exact = build_dataset(noisy, density='dense', noise_sigma=0.0, scope='interp', seed=0, dataset_cfg=CFG)
     np.testing.assert_array_equal(exact.train.y, exact.train.y_true)
 
 
 def test_deterministic_by_seed(clean):
-    a = build_dataset(clean, density='sparse', noise_sigma=0.01, scope='extrap', seed=4)
-    b = build_dataset(clean, density='sparse', noise_sigma=0.01, scope='extrap', seed=4)
-    c = build_dataset(clean, density='sparse', noise_sigma=0.01, scope='extrap', seed=5)
+    a = build_dataset(clean, density='sparse', noise_sigma=0.01, scope='extrap', seed=4, dataset_cfg=CFG)
+    b = build_dataset(clean, density='sparse', noise_sigma=0.01, scope='extrap', seed=4, dataset_cfg=CFG)
+    c = build_dataset(clean, density='sparse', noise_sigma=0.01, scope='extrap', seed=5, dataset_cfg=CFG)
     for split in ('train', 'val', 'test', 'zero_shot'):
         sa, sb = getattr(a, split), getattr(b, split)
         np.testing.assert_array_equal(sa.t, sb.t)
@@ -155,7 +155,7 @@ def test_deterministic_by_seed(clean):
 
 
 def test_targets_and_forces_consistent(clean):
-    ds = build_dataset(clean, density='dense', noise_sigma=0.01, scope='interp', seed=0)
+    ds = build_dataset(clean, density='dense', noise_sigma=0.01, scope='interp', seed=0, dataset_cfg=CFG)
     for split in (ds.train, ds.val, ds.test, ds.zero_shot):
         for idx, s in enumerate(clean.series):
             sel = split.material_index == idx
@@ -170,9 +170,9 @@ def test_targets_and_forces_consistent(clean):
 
 def test_bad_arguments_and_bad_data(clean):
     with pytest.raises(ValueError, match='density'):
-        build_dataset(clean, density='medium')
+        build_dataset(clean, density='medium', dataset_cfg=CFG)
     with pytest.raises(ValueError, match='scope'):
-        build_dataset(clean, scope='future')
+        build_dataset(clean, scope='future', dataset_cfg=CFG)
     with pytest.raises(ValueError, match='noise mode'):
         synthetic_contact_data(MATERIALS[:1], CFG, noise_sigma=0.01, noise_mode='weird')
     s = clean.series[0]
@@ -186,7 +186,7 @@ def test_bad_arguments_and_bad_data(clean):
         ContactData([bad]).validate()
     only_zero = ContactData([c for c in clean.series if c.material.split == ZERO_SHOT])
     with pytest.raises(ValueError, match='no training material'):
-        build_dataset(only_zero)
+        build_dataset(only_zero, dataset_cfg=CFG)
     no_truth = ContactData([MaterialSeries(s.material, s.t, s.measured, s.f_ext)])
     with pytest.raises(ValueError, match='ground-truth'):
-        build_dataset(no_truth, noise_sigma=0.01)
+        build_dataset(no_truth, noise_sigma=0.01, dataset_cfg=CFG)

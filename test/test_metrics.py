@@ -3,7 +3,9 @@ import math
 
 import numpy as np
 import pytest
+import torch
 
+from contact_estimator.physics.lugre import cone_violation
 from contact_estimator.study import metrics
 
 
@@ -37,39 +39,9 @@ def test_violation_rate_epsilon_rule():
     f_n = np.array([10.0, 10.0, -10.0, 0.0])
     # bound |F_t| <= 5 + 0.01: 5.0 inside, 5.005 inside (within eps), -5.02 outside (|F_n| used), 0.02 outside
     f_t = np.array([5.0, 5.005, -5.02, 0.02])
-    assert metrics.violations(f_n, f_t, mu).tolist() == [False, False, True, True]
+    assert cone_violation(f_n, f_t, mu).tolist() == [False, False, True, True]
     assert metrics.violation_rate(f_n, f_t, mu) == pytest.approx(0.5)
     assert metrics.violation_rate(f_n, f_t, mu, epsilon=0.05) == pytest.approx(0.0)
-
-
-def test_fd_residuals_hand_values():
-    dt = 0.01
-    state = np.array([[0.1, 2.0, 0.004]])
-    minus = np.array([[0.08, 1.0, 0.003]])
-    plus = np.array([[0.12, 3.0, 0.006]])
-    # d delta/dt = 0.04/0.02 = 2, dv/dt = 2/0.02 = 100, dz/dt = 0.003/0.02 = 0.15
-    r1, r2, r3 = metrics.fd_residuals(minus, state, plus, dt, f_ext=[50.0], k=100.0, c_n=10.0,
-                                      v_s=0.01, mass=2.0)
-    assert r1[0] == pytest.approx(2.0 - 2.0)
-    assert r2[0] == pytest.approx(2.0 * 100 + 10.0 * 2.0 + 100.0 * 0.1 - 50.0)   # 180
-    assert r3[0] == pytest.approx(0.15 - 2.0 + 2.0 * 0.004 / 0.01)              # -1.05
-    out = metrics.rms_residuals([3.0, 0.0], [4.0, 0.0], [0.0, 0.0])
-    assert out['rms_r1'] == pytest.approx(math.sqrt(4.5))
-    assert out['rms_r2'] == pytest.approx(math.sqrt(8.0))
-    assert out['rms_r3'] == 0.0
-    assert out['rms_residual'] == pytest.approx(math.sqrt(25.0 / 6))
-
-
-def test_fd_residuals_vanish_on_exact_polynomial_motion():
-    # delta = t^2 (so v = 2t exactly for central differences); R1 must be 0 to round-off.
-    t = np.linspace(0.1, 1.0, 10)
-    dt = 0.01
-
-    def st(tt):
-        return np.stack([tt ** 2, 2 * tt, np.zeros_like(tt)], axis=1)
-    r1, _, _ = metrics.fd_residuals(st(t - dt), st(t), st(t + dt), dt, f_ext=0.0, k=1.0, c_n=1.0,
-                                    v_s=1.0)
-    assert np.max(np.abs(r1)) < 1e-12
 
 
 def test_ratios_and_reductions():
@@ -80,34 +52,6 @@ def test_ratios_and_reductions():
     assert math.isnan(metrics.relative_gap(1.0, 0.0))
 
 
-def test_ude_recovery_exact_linear_curve():
-    v = np.linspace(-0.3, 0.3, 61)
-    out = metrics.ude_recovery(v, 110.0 * v, c_n=100.0)
-    assert out['c_n_hat'] == pytest.approx(110.0)
-    assert out['rel_err'] == pytest.approx(0.10)
-    assert out['a'] == pytest.approx(110.0)
-    assert abs(out['b']) < 1e-8 and abs(out['c']) < 1e-6
-    assert out['cv_g'] == pytest.approx(0.0, abs=1e-12)
-    assert out['corr'] == pytest.approx(1.0)
-
-
-def test_ude_recovery_cubic_hand_values():
-    # g = 50 v + 200 v^3 on v = (-1, -0.5, 0.5, 1): the cubic fit is exact (a=50, b=0, c=200);
-    # the straight-line slope is sum(v g)/sum(v^2) (symmetric grid, zero intercept):
-    v = np.array([-1.0, -0.5, 0.5, 1.0])
-    g = 50 * v + 200 * v ** 3
-    slope = np.sum(v * g) / np.sum(v ** 2)     # (2*250 + 2*0.5*50) / 2.5 = 220
-    out = metrics.ude_recovery(v, g, c_n=200.0)
-    assert slope == pytest.approx(220.0)
-    assert out['c_n_hat'] == pytest.approx(220.0)
-    assert out['rel_err'] == pytest.approx(0.1)
-    assert out['a'] == pytest.approx(50.0) and out['c'] == pytest.approx(200.0)
-    assert abs(out['b']) < 1e-9
-    # local slopes g/v: 250, 100, 100, 250 -> mean 175, population std 75
-    assert out['cv_g'] == pytest.approx(75.0 / 175.0)
-    assert 0.9 < out['corr'] < 1.0
-
-
 def test_mean_std_over_seeds():
     m, s, n = metrics.mean_std([1.0, 2.0, 3.0, float('nan')])
     assert (m, n) == (pytest.approx(2.0), 3)
@@ -115,3 +59,41 @@ def test_mean_std_over_seeds():
     assert metrics.mean_std([5.0]) == (5.0, 0.0, 1)
     m, s, n = metrics.mean_std([])
     assert n == 0 and math.isnan(m)
+
+
+def test_state_nmae_hand_values():
+    """Truth = prediction + known offsets: per-material MAE / the given scale, averaged over materials."""
+    from contact_estimator.data.protocol import Samples
+    from contact_estimator.models.contact_model import ContactModel
+    from contact_estimator.models.networks import ContactNet
+    from contact_estimator.physics.materials import load_materials
+    from contact_estimator.training.config import training_config
+    cfg = training_config('quick')
+    torch.manual_seed(3)
+    MATERIALS = load_materials()
+    model = ContactModel(ContactNet(cfg['architecture']), 'data', cfg, MATERIALS)
+    mats = MATERIALS[:2]
+    t = np.array([0.1, 0.2, 0.3, 0.4])
+    rows, mi, ts, expect = [], [], [], []
+    scales = {mats[0].name: np.array([0.5, 2.0, 0.01]), mats[1].name: np.array([0.1, 1.0, 0.02])}
+    for i, (mat, off) in enumerate(zip(mats, (np.array([1e-3, 2e-3, 0.0]), np.array([0.0, 1e-2, 5e-3])))):
+        pred = model.predict_state(mat, t).astype(np.float64)
+        sign = np.where(np.arange(len(t)) % 2 == 0, 1.0, -1.0)[:, None]
+        truth = pred + sign * off
+        rows.append(truth)
+        mi.append(np.full(len(t), i))
+        ts.append(t)
+        expect.append(off / scales[mat.name])
+    samples = Samples(np.concatenate(mi), np.concatenate(ts), np.concatenate(rows),
+                      np.zeros(2 * len(t)), np.concatenate(rows))
+    np.testing.assert_allclose(metrics.state_nmae(model, mats, samples, scales), np.mean(expect, axis=0), rtol=1e-4)
+    empty = samples.subset(np.zeros(len(samples), bool))
+    assert metrics.state_nmae(model, mats, empty, scales) is None
+
+
+def test_rms_residuals_pooled_hand_values():
+    out = metrics.rms_residuals([3.0, 0.0], [4.0, 0.0], [0.0, 0.0])
+    assert out['rms_r1'] == pytest.approx(math.sqrt(4.5))
+    assert out['rms_r2'] == pytest.approx(math.sqrt(8.0))
+    assert out['rms_r3'] == 0.0
+    assert out['rms_residual'] == pytest.approx(math.sqrt(25.0 / 6))

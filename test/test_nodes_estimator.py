@@ -23,14 +23,14 @@ TOPIC = '/contact/material_3/measured_state'
 @pytest.fixture(scope='module')
 def tiny_model(tmp_path_factory):
     """A small data-only model trained here (seconds): 3 training materials + material_3 held out."""
-    from contact_estimator.config import deep_update, load_yaml
+    from contact_estimator.config import deep_update, load_config
     from contact_estimator.data.protocol import build_dataset
     from contact_estimator.data.synthetic import synthetic_contact_data
     from contact_estimator.physics.materials import load_materials
     from contact_estimator.training.config import training_config
     from contact_estimator.training.trainer import train_model
     mats = [m for m in load_materials() if m.name in ('material_1', 'material_2', 'material_3', 'material_4')]
-    cfg = deep_update(load_yaml('dataset'), {'time': {'t_end': 2.0}})
+    cfg = deep_update(load_config('dataset'), {'time': {'t_end': 2.0}})
     data = synthetic_contact_data(mats, cfg, noise_sigma=0.01, seed=1)
     ds = build_dataset(data, 'sparse', None, dataset_cfg=cfg)
     tc = training_config('quick', overrides={'schedule': {'stage1': {'epochs': 30}, 'stage2': {'epochs': 10},
@@ -140,18 +140,18 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
 
     # Record -> train -> estimate: the recorded bag reads as contact data again (streams intact,
     # descriptors caught), trains a model, and that model predicts.
-    from contact_estimator.config import deep_update, load_yaml
+    from contact_estimator.config import deep_update, load_config
+    from contact_estimator.data.contact_bag import read_contact_bag
     from contact_estimator.data.protocol import build_dataset
-    from contact_estimator.data.series import ContactData
     from contact_estimator.training.config import training_config
     from contact_estimator.training.trainer import train_model
-    data = ContactData.from_bag(bag)
+    data = read_contact_bag(bag)
     assert sorted(m.name for m in data.materials) == ['material_1', 'material_3']
     series = data.get('material_3')
     assert series.material == mat
     np.testing.assert_allclose(series.measured, np.array([m.position for m in measured]))
     np.testing.assert_allclose(series.t, t, atol=1e-9)
-    cfg = deep_update(load_yaml('dataset'), {'time': {'t_end': 2.0}})
+    cfg = deep_update(load_config('dataset'), {'time': {'t_end': 2.0}})
     ds = build_dataset(data, 'sparse', None, dataset_cfg=cfg)
     tc = training_config('quick', overrides={'schedule': {'stage1': {'epochs': 10}, 'stage2': {'epochs': 5},
                                                           'stage3': {'max_iter': 2}}})

@@ -13,6 +13,7 @@ from oracles import (
     torchode_reference,
 )
 
+from contact_estimator.config import load_config
 from contact_estimator.physics.lugre import (
     PhysicsConfig,
     cone_margin,
@@ -28,7 +29,7 @@ MATERIALS = load_materials()
 
 @pytest.fixture(scope='module')
 def cfg():
-    return PhysicsConfig.from_config()
+    return PhysicsConfig.from_config(load_config('dataset'))
 
 
 @pytest.fixture(scope='module')

@@ -7,7 +7,7 @@ import pytest
 import yaml
 
 from contact_estimator import study
-from contact_estimator.config import load_yaml
+from contact_estimator.config import load_config, load_yaml
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.data.synthetic import synthetic_contact_data
 from contact_estimator.physics.lugre import cone_violation
@@ -70,8 +70,9 @@ def test_truth_floor_matches_an_independent_recount(quick_study):
     cell = next(c for c in study.expand_cells(study.load_study_config(quick=True))
                 if c['method'] == 'data' and c['scope'] == 'interp')
     mats = load_materials()
-    ds = build_dataset(synthetic_contact_data(mats), cell['density'], cell['noise'], cell['scope'],
-                       cell['seed'])
+    dcfg = load_config('dataset')
+    ds = build_dataset(synthetic_contact_data(mats, dcfg), cell['density'], cell['noise'],
+                       cell['scope'], cell['seed'], dataset_cfg=dcfg)
     k = np.array([m.k for m in ds.materials])[ds.test.material_index]
     s0 = np.array([m.sigma0 for m in ds.materials])[ds.test.material_index]
     mu = np.array([m.mu for m in ds.materials])[ds.test.material_index]
@@ -132,7 +133,7 @@ def test_resume_skips_done_cells_and_reruns_only_missing_ones(quick_study):
 def test_config_hash_ignores_the_grid_but_not_training(tmp_path):
     cfg = study.load_study_config(quick=True)
     mats = load_materials()
-    dcfg = load_yaml('dataset')
+    dcfg = load_config('dataset')
     tcfg = study.resolve_training_config(cfg['training'])
     from contact_estimator.config import config_hash
     h0 = config_hash(study.hash_basis(cfg, tcfg, dcfg, mats))
@@ -261,7 +262,7 @@ def test_fit_diagnostics_flag_one_failed_seed_that_the_mean_hides():
 
 
 def test_variant_study_extends_the_default_config():
-    cfg = study.load_study_config('study_physics_weight10')
+    cfg = study.load_study_config('study.physics_weight10')
     base = study.load_study_config()
     assert cfg['grid']['scopes'] == ['interp'] and cfg['grid']['methods'] == ['data', 'pinn']
     assert cfg['training']['overrides']['loss']['physics']['weight'] == 10.0

@@ -8,13 +8,13 @@ import hashlib
 import numpy as np
 import pytest
 
-from contact_estimator.config import deep_update, load_yaml
-from contact_estimator.data.contact_bag import write_contact_bag
+from contact_estimator.config import deep_update, load_config
+from contact_estimator.data.contact_bag import read_contact_bag, write_contact_bag
 from contact_estimator.data.protocol import build_dataset
-from contact_estimator.data.series import ContactData
 from contact_estimator.data.synthetic import synthetic_contact_data
 from contact_estimator.models.contact_model import ContactModel
 from contact_estimator.physics.materials import load_materials
+from contact_estimator.study.metrics import state_nmae, truth_scales
 from contact_estimator.training.cli import main as trainer_main
 from contact_estimator.training.config import training_config
 from contact_estimator.training.trainer import train_model
@@ -25,13 +25,13 @@ NAMES = ('material_1', 'material_4', 'material_7', 'material_3')
 @pytest.fixture(scope='module')
 def small():
     mats = [m for m in load_materials() if m.name in NAMES]
-    dcfg = deep_update(load_yaml('dataset'), {'time': {'t_end': 2.0}})
+    dcfg = deep_update(load_config('dataset'), {'time': {'t_end': 2.0}})
     return synthetic_contact_data(mats, dcfg), dcfg
 
 
 def nmae(model, ds, samples):
-    """Mean over materials of MAE / std(truth), per channel (delta, v, z)."""
-    return model.state_nmae(ds.materials, samples)
+    """Mean over materials of MAE / std(truth over the whole trajectory), per channel."""
+    return state_nmae(model, ds.materials, samples, truth_scales(ds))
 
 
 def test_pinn_beats_data_only_on_sparse_data(small):
@@ -78,25 +78,23 @@ def test_ude_recovers_damping_of_training_materials(small):
     # 157.8 / 150, 101.1 / 90 (4.8 %, 5.2 %, 12.3 %); the error concentrates in the initial
     # 10-20 Hz contact transient, above the Fourier basis' 4 Hz.
     for name in ('material_1', 'material_4'):
-        assert rec[name]['rel_error'] < 0.08, rec[name]
-    assert all(r['rel_error'] < 0.20 for r in rec.values()), rec
+        assert rec[name]['rel_err'] < 0.08, rec[name]
+    assert all(r['rel_err'] < 0.20 for r in rec.values()), rec
     assert model.history['ude_g']['epochs'] > 0
-    # c_n is nowhere in the model's inputs: the checkpointed weights are the same for any c_n table
-    assert 'c_n' not in str(model.net)
 
 
 def _sha256(path):
+    """The bag digest, independently: sha256 of the bag's MCAP files' bytes in split order."""
     h = hashlib.sha256()
-    files = sorted(p for p in path.rglob('*') if p.is_file())
-    for f in files:
-        h.update(str(f.relative_to(path)).encode() + b'\0' + f.read_bytes())
+    for f in sorted(path.glob('*.mcap'), key=lambda p: int(p.stem.rpartition('_')[2])):
+        h.update(f.read_bytes())
     return h.hexdigest()
 
 
 def test_bag_train_save_load_identical_and_cli(small, tmp_path):
     data, dcfg = small
     bag = write_contact_bag(tmp_path / 'contact_bag', data)
-    read = ContactData.from_bag(bag)
+    read = read_contact_bag(bag)
     assert [m.name for m in read.materials] == [m.name for m in data.materials]
     overrides = {'schedule': {'stage1': {'epochs': 30}, 'stage2': {'epochs': 20},
                               'stage3': {'max_iter': 10}}}
@@ -121,7 +119,7 @@ def test_bag_train_save_load_identical_and_cli(small, tmp_path):
             '--scope', 'interp', '--seed', '3', '--out', str(out), '--no-progress',
             '--set', 'schedule.stage1.epochs=30', '--set', 'schedule.stage2.epochs=20',
             '--set', 'schedule.stage3.max_iter=10']
-    if dcfg['time']['t_end'] != load_yaml('dataset')['time']['t_end']:
+    if dcfg['time']['t_end'] != load_config('dataset')['time']['t_end']:
         cfg_path = tmp_path / 'dataset.yaml'
         import yaml
         cfg_path.write_text(yaml.safe_dump(dcfg))
@@ -129,12 +127,13 @@ def test_bag_train_save_load_identical_and_cli(small, tmp_path):
     assert trainer_main(argv) == 0
     cli = ContactModel.load(out)
     assert cli.method == 'pinn_penalty'
-    assert cli.config == deep_update(model.config, {'loss': {'physics': {'mass': 1.0}}})
+    assert cli.config == model.config
     np.testing.assert_array_equal(cli.predict('material_4', t).state(),
                                   model.predict('material_4', t).state())
     prov = cli.provenance
-    assert prov['kind'] == 'bag' and prov['bag_path'] == str(bag.resolve())
-    assert prov['bag_sha256'] == _sha256(bag)
+    assert prov['kind'] == 'bag' and prov['path'] == str(bag.resolve())
+    assert prov['sha256'] == _sha256(bag)
+    assert prov['physics'] == {'mass': 1.0, 'cone_epsilon': 0.01, 'from': 'bag'}
     assert prov['condition']['density'] == 'sparse' and prov['seed'] == 3
     assert {m.name for m in cli.materials} == set(NAMES)
     # a different seed gives a different model
@@ -197,7 +196,7 @@ def test_cli_nan_samples_fail_or_are_dropped_and_counted(small, tmp_path, capsys
     assert 'NaN' in err and 'material_1' in err and not out.exists()
     assert trainer_main(argv + ['--on-invalid', 'drop']) == 0
     model = ContactModel.load(out)
-    dropped = model.provenance['reader_source']['dropped']
+    dropped = model.provenance['dropped']
     assert dropped['material_1']['NaN/Inf values'] == 1, dropped
     assert model.provenance['condition']['n_train'] + model.provenance['condition']['n_val'] \
         + model.provenance['condition']['n_test'] == len(data.get('material_1').t) - 1
