@@ -18,7 +18,7 @@ time:
   t_end: 5.0
   dt: 0.01            # 501 samples
 solver:
-  method: tsit5       # adaptive Tsit5 (5th order, embedded 4th), batched over materials, float64
+  method: tsit5       # adaptive Tsit5 (5th order, embedded 4th), batched over materials, float64 (the only one)
   rtol: 1.0e-8
   atol: 1.0e-8
   max_steps: 200000
@@ -27,12 +27,11 @@ noise:
   # mode 'relative' (default): sigma_eff = sigma * std(channel) per material and channel.
   # mode 'absolute' (paper's wording): sigma_eff = sigma in channel units; it swamps z (|z| <= v_s <= 0.015).
   mode: relative
-  levels: [0.01, 0.02]
   default: 0.01
 split:
   train: 0.70
   val: 0.15
-  test: 0.15
+  test: 0.15          # the rest of each material's samples; train + val + test must sum to 1
   sparse_factor: 10   # sparse = every 10th training sample (of the shuffled training set)
 scope:
   # interp: train/val/test drawn from [t_start, t_end]

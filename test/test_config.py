@@ -4,8 +4,14 @@ import hashlib
 import pytest
 import yaml
 
-from contact_estimator.config import (ConfigKeyError, file_sha256, files_sha256, load_config,
-                                      load_yaml, merge_strict)
+from contact_estimator.config import (
+    ConfigKeyError,
+    file_sha256,
+    files_sha256,
+    load_config,
+    load_yaml,
+    merge_strict,
+)
 from contact_estimator.study.cells import load_study_config
 from contact_estimator.training.cli import main as trainer_main
 from contact_estimator.training.config import training_config

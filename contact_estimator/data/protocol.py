@@ -98,6 +98,10 @@ def build_dataset(data: ContactData, density: str = 'dense', noise_sigma: Option
     split_cfg, scope_cfg = cfg.get('split', {}), cfg.get('scope', {})
     noise_mode = noise_mode or cfg.get('noise', {}).get('mode', 'relative')
     f_train, f_val = float(split_cfg.get('train', 0.7)), float(split_cfg.get('val', 0.15))
+    f_test = float(split_cfg.get('test', 1.0 - f_train - f_val))
+    if min(f_train, f_val, f_test) < 0 or abs(f_train + f_val + f_test - 1.0) > 1e-9:
+        raise ValueError(f'split fractions train {f_train:g} + val {f_val:g} + test {f_test:g} '
+                         'must be >= 0 and sum to 1')
     sparse_factor = int(split_cfg.get('sparse_factor', 10))
     split_time = float(scope_cfg.get('split_time', 3.0))
     data.validate()

@@ -34,7 +34,6 @@ KINDS = {
 REQUIRED_KINDS = ('measured_state', 'applied_force', 'descriptor')
 
 
-DESCRIPTOR_FIELDS = ('k', 'c_n', 'sigma0', 'mu', 'v_s', 'split', 'id')
 
 
 DEFAULT_ONSET_NS = 1_700_000_000 * 10**9     # fixed epoch: generated bags are reproducible

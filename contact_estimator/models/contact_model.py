@@ -187,10 +187,6 @@ class ContactModel:
                         'omegas': self.net.time.omegas.numpy().astype(np.float32),
                         't_scale': np.float32(self.net.time.t_scale)}
 
-    def invalidate_cache(self):
-        self._cache.clear()
-        self._np = None
-
     # ------------------------------------------------------------------ prediction
     def _state_scalar(self, terms, t: float):
         """Single-sample numpy path (no batching overhead)."""

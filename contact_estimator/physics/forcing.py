@@ -1,7 +1,7 @@
 """External forcing F_ext(t) = offset + sum_i A_i sin(2 pi f_i t) (plus optional phase)."""
 import math
 from dataclasses import dataclass, field
-from typing import List, Tuple
+from typing import Tuple
 
 import numpy as np
 
@@ -21,10 +21,6 @@ class Forcing:
                           float(term.get('phase', 0.0))))
         return cls(offset=float(cfg.get('offset', 0.0)), terms=tuple(terms))
 
-    def to_config(self) -> dict:
-        return {'offset': self.offset,
-                'terms': [{'amplitude': a, 'frequency': f, 'phase': p} for a, f, p in self.terms]}
-
     def __call__(self, t):
         """F_ext at times t (float, numpy array or torch tensor; same type back)."""
         try:
@@ -41,6 +37,3 @@ class Forcing:
         for a, f, p in self.terms:
             out = out + a * np.sin(2 * math.pi * f * t_arr + p)
         return out if out.shape else float(out)
-
-    def as_list(self) -> List[Tuple[float, float, float]]:
-        return list(self.terms)

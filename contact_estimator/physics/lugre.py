@@ -37,6 +37,8 @@ class PhysicsConfig:
     def from_config(cls, cfg: dict) -> 'PhysicsConfig':
         """From a resolved dataset config (config.load_config('dataset'))."""
         phys, time, solver = cfg.get('physics', {}), cfg.get('time', {}), cfg.get('solver', {})
+        if solver.get('method', 'tsit5') != 'tsit5':
+            raise ValueError(f"solver.method {solver['method']!r}: only 'tsit5' is implemented")
         return cls(mass=float(phys.get('mass', 1.0)),
                    forcing=Forcing.from_config(cfg['forcing']) if 'forcing' in cfg else Forcing(),
                    t_start=float(time.get('t_start', 0.0)), t_end=float(time.get('t_end', 5.0)),

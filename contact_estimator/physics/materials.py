@@ -1,6 +1,6 @@
 """The material table: LuGre contact parameters of each material and its study split."""
 from dataclasses import asdict, dataclass
-from typing import Dict, List, Optional, Sequence
+from typing import List, Optional, Sequence
 
 import numpy as np
 
@@ -57,10 +57,6 @@ def load_materials(path='materials') -> List[Material]:
     if len(set(names)) != len(names):
         raise ValueError(f'{path}: duplicate material names in {names}')
     return mats
-
-
-def by_name(materials: Sequence[Material]) -> Dict[str, Material]:
-    return {m.name: m for m in materials}
 
 
 def index_of(materials: Sequence[Material], name: str) -> int:

@@ -1,4 +1,4 @@
-"""The dataset protocol: split, noise, subsampling counts, scopes, determinism, zero-shot hold-out."""
+"""data.protocol.build_dataset: the study's split, density, scope and noise protocol (counts by hand)."""
 import itertools
 import math
 
@@ -13,7 +13,8 @@ from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, load_materials
 
 MATERIALS = load_materials()
 CFG = load_config('dataset')
-CONDITIONS = list(itertools.product(('dense', 'sparse'), CFG['noise']['levels'],
+NOISE_LEVELS = load_config('study')['grid']['noise']      # the paper's sigma 0.01, 0.02
+CONDITIONS = list(itertools.product(('dense', 'sparse'), NOISE_LEVELS,
                                     ('interp', 'extrap')))
 
 
@@ -94,7 +95,7 @@ def test_zero_shot_materials_never_in_train_or_val(clean, scope):
 
 
 @pytest.mark.parametrize('mode', ('relative', 'absolute'))
-@pytest.mark.parametrize('sigma', CFG['noise']['levels'])
+@pytest.mark.parametrize('sigma', NOISE_LEVELS)
 def test_noise_level_and_mode(clean, mode, sigma):
     data = synthetic_contact_data(MATERIALS, CFG, noise_sigma=sigma, noise_mode=mode, seed=3)
     z_scores = []

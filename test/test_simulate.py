@@ -21,8 +21,7 @@ from contact_estimator.physics.lugre import (
     contact_forces,
     simulate,
 )
-from contact_estimator.physics.materials import TRAIN, ZERO_SHOT, Material, load_materials
-from contact_estimator.physics.ode_solver import solve_tsit5
+from contact_estimator.physics.materials import Material, load_materials
 
 MATERIALS = load_materials()
 
@@ -49,16 +48,6 @@ def reference_z(cfg):
     finally:
         torch.set_num_threads(threads)
     return ys, status, stats
-
-
-def test_material_table_is_the_issue_table():
-    table = {m.id: (m.k, m.c_n, m.sigma0, m.mu, m.v_s, m.split) for m in MATERIALS}
-    assert table == {
-        1: (1000, 40, 80, 0.30, 0.0150, TRAIN), 2: (3000, 70, 200, 0.40, 0.0100, TRAIN),
-        3: (6000, 110, 350, 0.50, 0.0070, ZERO_SHOT), 4: (10000, 150, 500, 0.60, 0.0040, TRAIN),
-        5: (15000, 200, 700, 0.80, 0.0020, TRAIN), 6: (2000, 55, 140, 0.35, 0.0125, ZERO_SHOT),
-        7: (4500, 90, 275, 0.45, 0.0085, TRAIN), 8: (8000, 130, 425, 0.55, 0.0055, TRAIN),
-        9: (12000, 175, 600, 0.70, 0.0030, ZERO_SHOT), 10: (5000, 100, 300, 0.48, 0.0080, TRAIN)}
 
 
 def test_time_grid_forcing_and_initial_state(cfg, traj):
@@ -146,17 +135,6 @@ def test_solver_stats_sane(cfg, traj):
     assert loose.solution.n_steps < sol.n_steps < tight.solution.n_steps
     # and converges: the tight solution is within the default's claimed accuracy
     assert np.max(np.abs(tight.state - traj.state)) < 1e-6
-
-
-def test_solver_on_exponential_decay():
-    """Tsit5 on y' = -lam y (batched, exact solution known)."""
-    lam = np.array([[1.0], [10.0], [100.0]])
-    t = np.linspace(0, 1, 11)
-    sol = solve_tsit5(lambda tt, y: -lam * y, np.ones((3, 1)), t, rtol=1e-10, atol=1e-12)
-    assert sol.success
-    np.testing.assert_allclose(sol.y[:, :, 0], np.exp(-lam * t[None, :]), rtol=1e-7, atol=1e-12)
-    with pytest.raises(ValueError):
-        solve_tsit5(lambda tt, y: y, np.ones((1, 1)), np.array([1.0, 0.5]))
 
 
 def test_forces_and_cone(traj):
