@@ -22,9 +22,11 @@ def training_config(preset: Optional[str] = None, path=None, overrides: Optional
 
 
 def resolve_config(train_cfg: Union[None, str, dict]) -> dict:
-    """Accepts None (paper preset), a preset name, or a (possibly partial) config dict whose
-    optional `preset` names the preset it overrides."""
+    """None (the paper preset) or a preset name: resolved from config/; a dict: a resolved config,
+    used as it is (train_model then reads no config file, so a cell runs on a machine or a Ray
+    worker without the package's config/ folder)."""
     if train_cfg is None or isinstance(train_cfg, str):
         return training_config(train_cfg)
-    cfg = dict(train_cfg)
-    return training_config(cfg.pop('preset', None), overrides=cfg)
+    if not isinstance(train_cfg, dict):
+        raise TypeError(f'training config must be None, a preset name or a dict, got {type(train_cfg).__name__}')
+    return train_cfg
