@@ -3,21 +3,33 @@
 #   make demo    create/update .venv, then run the end-to-end demo
 #   make test    create/update .venv, then run the whole test suite
 #
-# .venv is created with $(PYTHON) (Python 3.11) and updated only when requirements/*.txt change
-# (stamp file .venv/.stamp-requirements); the package itself is installed in editable mode so
-# that `contact-estimator` and the node console scripts live in .venv/bin.
+# .venv is created with $(PYTHON): Python 3.11 or 3.12, by default the first of python3,
+# python3.12, python3.11 on the PATH that is one of them (override: make test PYTHON=python3.12).
+# It is updated only when requirements/*.txt change (stamp files .venv/.stamp-*): first torch
+# alone, the CPU build, from $(TORCH_INDEX) with --no-deps (so that no other package is looked up
+# there and torch never comes from PyPI, whose Linux wheel is the CUDA build with GBs of nvidia-*
+# libraries); then requirements/test.txt from PyPI (torch is then already satisfied; its few
+# dependencies come from PyPI). The package itself is installed in editable mode so that
+# `contact-estimator` and the executables live in .venv/bin.
 #
 # DDS isolation: every process started from here talks DDS on loopback only
 # (ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, ROS_LOCALHOST_ONLY unset) and in a domain reserved
 # through domain_coordinator (the test suite's session fixture, or `contact-estimator demo` /
 # `bench` themselves), never in a ROS_DOMAIN_ID inherited from the caller's shell.
 
-PYTHON ?= python3.11
+SUPPORTED_PYTHONS := 3.11 3.12
+ifeq ($(origin PYTHON),undefined)
+PYTHON := $(firstword $(foreach p,python3 python3.12 python3.11,$(shell $(p) -c 'import sys; print("$(p)" if "%d.%d" % sys.version_info[:2] in "$(SUPPORTED_PYTHONS)".split() else "")' 2>/dev/null)))
+endif
 VENV := .venv
 VPY := $(VENV)/bin/python
 PIP := $(VPY) -m pip
 CLI := $(VENV)/bin/contact-estimator
-REQS := requirements/runtime.txt requirements/test.txt
+REQS := $(wildcard requirements/*.txt)
+# torch: the pinned line of requirements/python.txt, installed first and alone (see above).
+TORCH_REQ = $(shell sed -n 's/^\(torch==[^ #]*\).*/\1/p' requirements/python.txt)
+TORCH_INDEX ?= https://download.pytorch.org/whl/cpu
+STAMP_TORCH := $(VENV)/.stamp-torch
 STAMP_REQS := $(VENV)/.stamp-requirements
 STAMP_PKG := $(VENV)/.stamp-package
 TESTS ?= test
@@ -35,22 +47,29 @@ export PYTHONUNBUFFERED := 1
 .PHONY: help venv test demo bench study clean distclean
 
 help:
-	@echo 'make demo       set up .venv if needed, then run the end-to-end demo'
-	@echo 'make test       set up .venv if needed, then run the whole test suite (TESTS=, PYTEST_ARGS=)'
-	@echo 'make venv       create/update .venv only (idempotent)'
-	@echo 'make bench      run all benchmarks (BENCH_ARGS=--quick for a smoke run)'
-	@echo 'make study      run the comparison study (STUDY_ARGS=... passed through)'
-	@echo 'make clean      remove build/install/log folders and caches (keeps .venv and reports/)'
-	@echo 'make distclean  clean, and remove .venv, reports/ and out/ too'
+	@echo 'make demo          set up .venv if needed, then run the end-to-end demo'
+	@echo 'make test          set up .venv if needed, then run the whole test suite (TESTS=, PYTEST_ARGS=)'
+	@echo 'make venv          create/update .venv only (idempotent; PYTHON=python3.11|python3.12, TORCH_INDEX=)'
+	@echo 'make bench         run all benchmarks (BENCH_ARGS=--quick for a smoke run)'
+	@echo 'make study         run the comparison study (STUDY_ARGS=... passed through)'
+	@echo 'make clean         remove build/install/log folders and caches (keeps .venv and reports/)'
+	@echo 'make distclean     clean, and remove .venv, reports/ and out/ too'
 
 venv: $(STAMP_PKG)
 
 $(VPY):
-	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "$(PYTHON) not found: Python 3.11 is required" >&2; exit 1; }
-	$(PYTHON) -c 'import sys; assert sys.version_info[:2] == (3, 11), "Python 3.11 required, got " + sys.version'
-	$(PYTHON) -m venv $(VENV)
+	@test -n '$(PYTHON)' || { echo 'No Python 3.11 or 3.12 found (tried python3, python3.12, python3.11): install one, or pass PYTHON=/path/to/python3.12' >&2; exit 1; }
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "$(PYTHON) not found" >&2; exit 1; }
+	@$(PYTHON) -c 'import sys; v = "%d.%d" % sys.version_info[:2]; sys.exit(0 if v in "$(SUPPORTED_PYTHONS)".split() else "Python 3.11 or 3.12 required, $(PYTHON) is " + v)'
+	$(PYTHON) -m venv $(VENV) || { rm -rf $(VENV); echo "'$(PYTHON) -m venv' failed: on Debian/Ubuntu install python3-venv (python3.12-venv for python3.12)" >&2; exit 1; }
 
-$(STAMP_REQS): $(REQS) | $(VPY)
+$(STAMP_TORCH): requirements/python.txt | $(VPY)
+	@test -n '$(TORCH_REQ)' || { echo 'requirements/python.txt has no torch==VERSION line' >&2; exit 1; }
+	$(PIP) install --retries 2 --no-deps --index-url $(TORCH_INDEX) '$(TORCH_REQ)'
+	@$(VPY) -c 'import importlib.metadata as m; print("torch", m.version("torch"), "from $(TORCH_INDEX)")'
+	@touch $@
+
+$(STAMP_REQS): $(REQS) $(STAMP_TORCH)
 	$(PIP) install -r requirements/test.txt
 	@touch $@
 
