@@ -44,12 +44,13 @@ unexport ROS_DOMAIN_ID
 unexport ROS_STATIC_PEERS
 export PYTHONUNBUFFERED := 1
 
-.PHONY: help venv test demo bench study clean distclean
+.PHONY: help venv test demo bench study rosdep-check clean distclean
 
 help:
 	@echo 'make demo          set up .venv if needed, then run the end-to-end demo'
 	@echo 'make test          set up .venv if needed, then run the whole test suite (TESTS=, PYTEST_ARGS=)'
 	@echo 'make venv          create/update .venv only (idempotent; PYTHON=python3.11|python3.12, TORCH_INDEX=)'
+	@echo 'make rosdep-check  resolve every package.xml key with rosdep (jazzy, ubuntu:noble), offline'
 	@echo 'make bench         run all benchmarks (BENCH_ARGS=--quick for a smoke run)'
 	@echo 'make study         run the comparison study (STUDY_ARGS=... passed through)'
 	@echo 'make clean         remove build/install/log folders and caches (keeps .venv and reports/)'
@@ -91,6 +92,9 @@ bench: venv
 
 study: venv
 	$(CLI) study $(STUDY_ARGS)
+
+rosdep-check: venv
+	$(VPY) tools/rosdep_check.py
 
 clean:
 	rm -rf build install log .pytest_cache *.egg-info
