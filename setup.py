@@ -5,6 +5,8 @@ from glob import glob
 from setuptools import find_packages, setup
 
 PACKAGE = 'contact_estimator'
+# The subcommands of contact_estimator/cli.py (test/test_cli.py checks that the two lists agree).
+SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'recorder', 'demo', 'bench')
 
 
 def tree(folder):
@@ -32,13 +34,10 @@ setup(
     description='Physics-guided soft-contact force estimation on ROS 2 (PINN/UDE, MCAP bags).',
     license='Apache-2.0',
     tests_require=['pytest'],
+    # One executable per subcommand, same name (`ros2 run contact_estimator SUB` is
+    # `contact-estimator SUB`); setup.cfg installs them under lib/contact_estimator/ for ros2 run.
     entry_points={
-        'console_scripts': [
-            'replay = contact_estimator.ros.replay_node:main',
-            'estimator = contact_estimator.ros.estimator_node:main',
-            'recorder = contact_estimator.ros.recorder_node:main',
-            'trainer = contact_estimator.training.cli:main',
-            'contact-estimator = contact_estimator.cli:main',
-        ],
+        'console_scripts': [f'{sub} = contact_estimator.cli:{sub}_main' for sub in SUBCOMMANDS]
+        + ['contact-estimator = contact_estimator.cli:main'],
     },
 )

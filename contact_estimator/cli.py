@@ -4,6 +4,11 @@ Each subcommand lazily imports its module and calls ``main(argv) -> int`` with t
 arguments; the module owns its own argparse (so ``contact-estimator SUB --help`` is the module's
 help). Importing a module only when it is asked for keeps ``contact-estimator --help`` fast and
 lets one subcommand work while another's dependencies are missing.
+
+Every subcommand is also installed as an executable of the same name (``ros2 run contact_estimator
+SUB``, ``.venv/bin/SUB``): the console scripts call ``run_executable(SUB)``, which dispatches the
+same way with usage lines naming the executable. ``train`` and ``record`` are kept as aliases of
+``trainer`` and ``recorder``.
 """
 import difflib
 import importlib
@@ -19,8 +24,9 @@ PROG = 'contact-estimator'
 SUBCOMMANDS = {
     'generate': ('contact_estimator.data.generate',
                  'simulate LuGre contact streams and write them as rosbag2 MCAP bags', False),
-    'train': ('contact_estimator.training.cli',
-              'train a contact model (data-only MLP, PINN, PINN+cone penalty, UDE) from a bag', False),
+    'trainer': ('contact_estimator.training.cli',
+                'train a contact model (data-only MLP, PINN, PINN+cone penalty, UDE) from a bag',
+                False),
     'study': ('contact_estimator.study.cli',
               'run the comparison study (methods x noise x density x seeds) and write its report', False),
     'replay': ('contact_estimator.ros.replay_node',
@@ -28,13 +34,15 @@ SUBCOMMANDS = {
     'estimator': ('contact_estimator.ros.estimator_node',
                   'ROS 2 node: estimate contact forces live from measured state with a trained model',
                   False),
-    'record': ('contact_estimator.ros.recorder_node',
-               'ROS 2 node: record contact topics into a rosbag2 MCAP bag', False),
+    'recorder': ('contact_estimator.ros.recorder_node',
+                 'ROS 2 node: record contact topics into a rosbag2 MCAP bag', False),
     'demo': ('contact_estimator.demo',
              'end-to-end run: generate, train, replay + estimate live over ROS 2, record, report', True),
     'bench': ('contact_estimator.bench.runner',
               'run all benchmarks and write reports/bench/bench.json', False),
 }
+# Older names, still accepted: alias -> subcommand.
+ALIASES = {'train': 'trainer', 'record': 'recorder'}
 
 
 def _help_text() -> str:
@@ -47,14 +55,17 @@ def _help_text() -> str:
         'subcommands:',
     ]
     lines += [f'  {name:<{width}}  {desc}' for name, (_, desc, _) in SUBCOMMANDS.items()]
+    aliases = ', '.join(f'{alias} = {sub}' for alias, sub in ALIASES.items())
     lines += [
+        f'  (aliases: {aliases})',
         '',
         'options:',
         '  -h, --help  show this help and exit',
         '  --version   print the package version and exit',
         '',
         f'Run `{PROG} SUBCOMMAND --help` for the options of one subcommand. ROS 2 nodes also accept',
-        '`--ros-args -p name:=value --params-file file.yaml`.',
+        '`--ros-args -p name:=value --params-file file.yaml`. Each subcommand is also an executable',
+        'of the same name (`ros2 run contact_estimator SUBCOMMAND`).',
     ]
     return '\n'.join(lines)
 
@@ -75,18 +86,20 @@ def _load_main(sub: str):
             return None, (f"subcommand '{sub}' is not available: module {module_name} is not part "
                           f'of this installation (contact_estimator {__version__})')
         return None, (f"subcommand '{sub}' needs the Python module '{missing}', which is not "
-                      f'installed (needed by {module_name}); run `make venv` or install '
-                      f'requirements/runtime.txt')
+                      f'installed (needed by {module_name}); run `make venv`, or install the '
+                      f'Python dependencies with pip from requirements/python.txt (README: '
+                      f'"For ROS 2 Jazzy users")')
     main = getattr(module, 'main', None)
     if not callable(main):
         return None, f'module {module_name} has no main(argv) function'
     return main, None
 
 
-def _run(sub: str, main, rest: List[str]) -> int:
+def _run(prog: str, main, rest: List[str]) -> int:
     saved_argv = sys.argv
-    # argparse derives `prog` from basename(argv[0]): make usage lines read "contact-estimator SUB".
-    sys.argv = [f'{PROG} {sub}'] + list(rest)
+    # argparse derives `prog` from basename(argv[0]): usage lines read "contact-estimator SUB"
+    # (or the executable's name, for run_executable).
+    sys.argv = [prog] + list(rest)
     try:
         rc = main(list(rest))
     finally:
@@ -94,6 +107,28 @@ def _run(sub: str, main, rest: List[str]) -> int:
     if rc is None:
         return 0
     return int(rc) if isinstance(rc, (int, bool)) else 1
+
+
+def dispatch(sub: str, rest: List[str], prog: str) -> int:
+    """Run subcommand `sub` (a key of SUBCOMMANDS) with arguments `rest`; `prog` is argv[0]."""
+    entry, problem = _load_main(sub)
+    if entry is None:
+        return _error(problem, 1)
+    wants_domain = SUBCOMMANDS[sub][2]
+    is_help = any(a in ('-h', '--help') for a in rest)
+    try:
+        if wants_domain and not is_help and 'ROS_DOMAIN_ID' not in os.environ:
+            # A self-contained run (the demo) must never talk to anybody else's DDS graph:
+            # reserve a private domain (loopback only) for it and every process it starts.
+            from contact_estimator.ros.ros_env import reserved_domain
+            with reserved_domain(apply_to_os_environ=True) as env:
+                print(f'[{prog}] DDS on loopback only, ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}',
+                      flush=True)
+                return _run(prog, entry, rest)
+        return _run(prog, entry, rest)
+    except KeyboardInterrupt:
+        print(f'[{prog}] interrupted', file=sys.stderr)
+        return 130
 
 
 def main(argv: Optional[List[str]] = None) -> int:
@@ -110,30 +145,54 @@ def main(argv: Optional[List[str]] = None) -> int:
     if first == '--version':
         print(f'{PROG} {__version__}')
         return 0
-    if first not in SUBCOMMANDS:
-        close = difflib.get_close_matches(first, list(SUBCOMMANDS), n=1)
+    sub = ALIASES.get(first, first)
+    if sub not in SUBCOMMANDS:
+        close = difflib.get_close_matches(first, list(SUBCOMMANDS) + list(ALIASES), n=1)
         hint = f"; did you mean '{close[0]}'?" if close else ''
         return _error(f"unknown subcommand '{first}'{hint} (choose from {', '.join(SUBCOMMANDS)})",
                       2)
-    sub, rest = first, argv[1:]
-    entry, problem = _load_main(sub)
-    if entry is None:
-        return _error(problem, 1)
-    wants_domain = SUBCOMMANDS[sub][2]
-    is_help = any(a in ('-h', '--help') for a in rest)
-    try:
-        if wants_domain and not is_help and 'ROS_DOMAIN_ID' not in os.environ:
-            # A self-contained run (the demo) must never talk to anybody else's DDS graph:
-            # reserve a private domain (loopback only) for it and every process it starts.
-            from contact_estimator.ros.ros_env import reserved_domain
-            with reserved_domain(apply_to_os_environ=True) as env:
-                print(f'[{PROG}] {sub}: DDS on loopback only, ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}',
-                      flush=True)
-                return _run(sub, entry, rest)
-        return _run(sub, entry, rest)
-    except KeyboardInterrupt:
-        print(f'[{PROG}] {sub}: interrupted', file=sys.stderr)
-        return 130
+    return dispatch(sub, argv[1:], f'{PROG} {sub}')
+
+
+def run_executable(sub: str, argv: Optional[List[str]] = None) -> int:
+    """The installed executable `sub` (console script): `contact-estimator SUB`, usage lines
+    naming the executable as it was called (basename of argv[0], e.g. under `ros2 run`)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    prog = os.path.basename(sys.argv[0] or '') or sub
+    return dispatch(sub, argv, prog)
+
+
+# Console scripts (setup.py): one executable per subcommand, same name.
+def generate_main() -> int:
+    return run_executable('generate')
+
+
+def trainer_main() -> int:
+    return run_executable('trainer')
+
+
+def study_main() -> int:
+    return run_executable('study')
+
+
+def replay_main() -> int:
+    return run_executable('replay')
+
+
+def estimator_main() -> int:
+    return run_executable('estimator')
+
+
+def recorder_main() -> int:
+    return run_executable('recorder')
+
+
+def demo_main() -> int:
+    return run_executable('demo')
+
+
+def bench_main() -> int:
+    return run_executable('bench')
 
 
 if __name__ == '__main__':

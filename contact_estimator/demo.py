@@ -30,7 +30,7 @@ class DemoError(RuntimeError):
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog='contact-estimator demo', description=__doc__.splitlines()[0],
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog='\n'.join(__doc__.splitlines()[1:]))
     p.add_argument('--out', default='out/demo', help='output folder (default %(default)s)')

@@ -23,7 +23,7 @@ def available_areas():
 
 
 def build_parser():
-    p = argparse.ArgumentParser(prog='contact-estimator bench', description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument('--quick', action='store_true', help='small sizes (a smoke run, not for reporting)')
     p.add_argument('--only', nargs='*', default=None, metavar='AREA',
                    help='run only these benchmark areas (default: all)')

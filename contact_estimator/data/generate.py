@@ -40,7 +40,6 @@ def select_materials(spec: str, materials_cfg: str = 'materials'):
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
-        prog='contact-estimator generate',
         description='Simulate the reduced LuGre contact model for the material table and write '
                     'the synthetic dataset as a rosbag2 (Jazzy) MCAP bag.')
     p.add_argument('--out', default=DEFAULT_OUT,
