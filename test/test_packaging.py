@@ -7,18 +7,27 @@ subprocesses on the session's isolated DDS domain, seen in the ROS graph from a 
 stopped with SIGINT/SIGTERM (clean exit, rc 0).
 """
 import os
+import re
 import signal
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
 PACKAGE = 'contact_estimator'
-EXECUTABLES = ('replay', 'estimator', 'trainer', 'recorder')
-SUBCOMMANDS = ('generate', 'train', 'study', 'replay', 'estimator', 'record', 'demo', 'bench')
+# One executable per subcommand, same name (test_cli checks the list against cli.SUBCOMMANDS).
+SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'recorder', 'demo', 'bench')
+ALIASES = ('train', 'record')
+EXECUTABLES = SUBCOMMANDS + ('contact-estimator',)
+MODULES = {'generate': 'contact_estimator.data.generate', 'trainer': 'contact_estimator.training.cli',
+           'study': 'contact_estimator.study.cli', 'replay': 'contact_estimator.ros.replay_node',
+           'estimator': 'contact_estimator.ros.estimator_node',
+           'recorder': 'contact_estimator.ros.recorder_node', 'demo': 'contact_estimator.demo',
+           'bench': 'contact_estimator.bench.runner'}
 VENV_BIN = Path(sys.executable).parent
 
 
@@ -257,36 +266,105 @@ def test_ros2_run_emulation_replay_and_recorder_sigterm_sigint(installed_env, rc
         (recorder, ['--ros-args', '-r', '__node:=ros2run_probe_recorder',
                     '-p', f'output:={tmp_path / "bag"}'], 'ros2run_probe_recorder', signal.SIGINT),
     ])
-    _, trainer = _ros2run_executable_path(PACKAGE, 'trainer', ament)
-    proc = subprocess.run([trainer, '--help'], env=installed_env, cwd=tmp_path,
-                          capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0 and proc.stdout.strip(), proc.stderr
 
 
-def test_cli_help_and_every_subcommand_help(ros_env, tmp_path):
+def test_ros2_run_emulation_every_executable_help(installed_env, tmp_path):
+    """`ros2 run contact_estimator SUB --help` for every subcommand, from the colcon install."""
+    ament = installed_env['AMENT_PREFIX_PATH']
+    commands = {sub: [_ros2run_executable_path(PACKAGE, sub, ament)[1], '--help']
+                for sub in SUBCOMMANDS}
+    results = _run_all(commands, installed_env, tmp_path)
+    bad = {sub: f'rc {rc}: {_tail(err.strip(), 400)}' for sub, (rc, out, err) in results.items()
+           if rc != 0 or not out.strip() or 'Traceback' in err}
+    assert not bad, f'installed executables failing --help: {bad}'
+
+
+def _run_all(commands, env, cwd, timeout=180, workers=4):
+    """Run commands concurrently (bounded): {key: (rc, stdout, stderr)}."""
+    def one(cmd):
+        try:
+            proc = subprocess.run(cmd, env=env, cwd=cwd, capture_output=True, text=True,
+                                  timeout=timeout)
+            return proc.returncode, proc.stdout, proc.stderr
+        except subprocess.TimeoutExpired:
+            return None, '', f'timed out after {timeout} s'
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        futures = {key: pool.submit(one, cmd) for key, cmd in commands.items()}
+        return {key: f.result() for key, f in futures.items()}
+
+
+@pytest.fixture(scope='module')
+def help_outputs(ros_env, tmp_path_factory):
+    """`contact-estimator SUB --help` and `.venv/bin/SUB --help` for every subcommand (and the
+    top-level help), each in a fresh process."""
     cli = VENV_BIN / 'contact-estimator'
     assert cli.exists(), f'{cli} missing: run `make venv` (installs the package into .venv)'
-    top = subprocess.run([str(cli), '--help'], env=ros_env, cwd=tmp_path, capture_output=True,
-                         text=True, timeout=60)
-    assert top.returncode == 0, top.stderr
+    commands = {('top', ''): [str(cli), '--help']}
+    commands.update({('sub', sub): [str(cli), sub, '--help'] for sub in SUBCOMMANDS})
+    commands.update({('exe', sub): [str(VENV_BIN / sub), '--help'] for sub in SUBCOMMANDS})
+    return _run_all(commands, ros_env, tmp_path_factory.mktemp('help'))
+
+
+def _fixed_prog(sub, expected):
+    """'file:line: prog=...' where the subcommand's module hard-codes a usage name other than
+    `expected` (so its usage line cannot name the real command), else ''."""
+    path = REPO / (MODULES[sub].replace('.', '/') + '.py')
+    for number, line in enumerate(path.read_text().splitlines(), 1):
+        m = re.search(r"\bprog=['\"]([^'\"]+)['\"]", line)
+        if m and m.group(1) != expected:
+            return f'{path.relative_to(REPO)}:{number}: prog={m.group(1)!r}'
+    return ''
+
+
+def _usage_cases():
+    for kind, prefix in (('sub', 'contact-estimator '), ('exe', '')):
+        for sub in SUBCOMMANDS:
+            fixed = _fixed_prog(sub, prefix + sub)
+            marks = [pytest.mark.xfail(strict=True, reason=f'{fixed} (module not owned here; '
+                                       f'reported: take the name from sys.argv[0])')] if fixed else []
+            yield pytest.param(kind, sub, prefix + sub, marks=marks, id=f'{kind}-{sub}')
+
+
+def test_top_level_help_describes_every_subcommand(help_outputs):
+    rc, out, err = help_outputs[('top', '')]
+    assert rc == 0, err
     for sub in SUBCOMMANDS:
-        line = next((ln for ln in top.stdout.splitlines() if ln.strip().startswith(sub + ' ')), '')
+        line = next((ln for ln in out.splitlines() if ln.strip().startswith(sub + ' ')), '')
         assert line.split(None, 1)[1:], f'`{sub}` has no one-line description in --help'
-    # Every subcommand's own --help, started together (each imports its module in a fresh process).
-    procs = {sub: subprocess.Popen([str(cli), sub, '--help'], env=ros_env, cwd=tmp_path,
-                                   stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-             for sub in SUBCOMMANDS}
-    failures = []
-    for sub, proc in procs.items():
-        try:
-            out, err = proc.communicate(timeout=120)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            out, err = proc.communicate()
-            failures.append(f'{sub}: --help timed out')
-            continue
-        if proc.returncode != 0:
-            failures.append(f'{sub}: rc {proc.returncode}: {_tail(err.strip(), 600)}')
-        elif not out.strip() or out == top.stdout:
-            failures.append(f'{sub}: --help printed no help of its own')
-    assert not failures, 'subcommand --help failures:\n' + '\n'.join(failures)
+    for alias in ALIASES:
+        assert re.search(rf'\b{alias} = \w+', out), f'alias {alias} not listed in --help'
+
+
+@pytest.mark.parametrize('kind, sub', [(k, s) for k in ('sub', 'exe') for s in SUBCOMMANDS],
+                         ids=lambda v: v)
+def test_every_subcommand_and_executable_prints_its_own_help(help_outputs, kind, sub):
+    rc, out, err = help_outputs[(kind, sub)]
+    assert rc == 0, f'{kind} {sub} --help: rc {rc}: {_tail(err.strip(), 600)}'
+    assert out.strip() and out != help_outputs[('top', '')][1], f'{sub}: no help of its own'
+    assert 'Traceback' not in err, _tail(err)
+
+
+@pytest.mark.parametrize('kind, sub, expected', list(_usage_cases()))
+def test_usage_line_names_the_real_command(help_outputs, kind, sub, expected):
+    """`contact-estimator SUB --help` says `usage: contact-estimator SUB`, the executable SUB
+    says `usage: SUB` (as `ros2 run contact_estimator SUB` runs it)."""
+    rc, out, err = help_outputs[(kind, sub)]
+    assert rc == 0, err
+    first = out.lstrip().splitlines()[0]
+    assert first == f'usage: {expected}' or first.startswith(f'usage: {expected} '), first
+
+
+def test_suite_reads_nothing_outside_the_repository():
+    """A user's clone has no shared/ folder beside it: no test (nor the build and CI files)
+    reaches above the repository root."""
+    patterns = [re.escape('..' + '/shared'), re.escape('/work' + '/shared'),
+                r'REPO\.parent\b', r'parents\[[2-9]\]', r'(\.parent){3}']
+    files = sorted((REPO / 'test').rglob('*.py')) + [REPO / 'Makefile', REPO / '.ci' / 'run',
+                                                      REPO / 'setup.py', REPO / 'setup.cfg']
+    files += sorted((REPO / 'tools').glob('*.py'))
+    hits = []
+    for path in files:
+        for number, line in enumerate(path.read_text().splitlines(), 1):
+            if any(re.search(p, line) for p in patterns):
+                hits.append(f'{path.relative_to(REPO)}:{number}: {line.strip()}')
+    assert not hits, 'references outside the repository:\n' + '\n'.join(hits)
