@@ -1,5 +1,6 @@
 """Small ROS-free statistics the nodes report: windowed percentiles, rates, counters, running error."""
 import collections
+import math
 import time
 from typing import Dict, Iterable, Optional
 
@@ -55,27 +56,38 @@ class RateMeter:
 class RunningError:
     """Running RMS of (measured - predicted), per channel: cumulative and over the last `window` samples.
 
-    Pure Python on purpose: it runs once per estimated sample (numpy's per-call overhead is larger
-    than the arithmetic for 3 channels)."""
+    It cannot overflow: squares are products (a float product gives inf, never OverflowError), a
+    sample with a non-finite square is counted in `skipped` and left out, and the cumulative value is
+    a running mean of squares (bounded by the largest square), not a sum. Pure Python on purpose:
+    it runs once per estimated sample (numpy's per-call overhead is larger than the arithmetic for 3
+    channels)."""
 
     def __init__(self, channels: int = 3, window: int = 100):
         self.channels = channels
-        self._sq_sum = [0.0] * channels
+        self._mean_sq = [0.0] * channels
         self.count = 0
+        self.skipped = 0
         self._recent = collections.deque(maxlen=int(window))
 
     def add(self, measured, predicted) -> None:
-        sq = tuple((float(m) - float(p)) ** 2 for m, p in zip(measured, predicted))
-        acc = self._sq_sum
-        for i, v in enumerate(sq):
-            acc[i] += v
+        sq = []
+        for m, p in zip(measured, predicted):
+            d = float(m) - float(p)
+            d2 = d * d
+            if not math.isfinite(d2):
+                self.skipped += 1
+                return
+            sq.append(d2)
         self.count += 1
-        self._recent.append(sq)
+        mean, n = self._mean_sq, self.count
+        for i, v in enumerate(sq):
+            mean[i] += (v - mean[i]) / n
+        self._recent.append(tuple(sq))
 
     def rms(self) -> np.ndarray:
         if not self.count:
             return np.full(self.channels, np.nan)
-        return np.sqrt(np.asarray(self._sq_sum) / self.count)
+        return np.sqrt(np.asarray(self._mean_sq))
 
     def recent_rms(self) -> np.ndarray:
         if not self._recent:
@@ -83,8 +95,9 @@ class RunningError:
         return np.sqrt(np.mean(np.asarray(self._recent), axis=0))
 
     def reset(self) -> None:
-        self._sq_sum = [0.0] * self.channels
+        self._mean_sq = [0.0] * self.channels
         self.count = 0
+        self.skipped = 0
         self._recent.clear()
 
 
