@@ -66,10 +66,11 @@ def topic_table_markdown() -> str:
     return '\n'.join(lines)
 
 
-def topic_name(material: str, kind: str) -> str:
+def topic_name(material: str, kind: str, prefix: str = NAMESPACE) -> str:
+    """'<prefix>/<material>/<kind>' (prefix default '/contact')."""
     if kind not in KINDS:
         raise ValueError(f'unknown contact topic kind {kind!r}; expected one of {list(KINDS)}')
-    return f'{NAMESPACE}/{material}/{kind}'
+    return f'{prefix.rstrip("/")}/{material}/{kind}'
 
 
 def parse_topic(name: str) -> Optional[Tuple[str, str]]:
