@@ -3,10 +3,26 @@
 `ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST` keeps discovery on this machine, `ROS_LOCALHOST_ONLY`
 (deprecated in Jazzy) is removed, and `ROS_DOMAIN_ID` is reserved through `domain_coordinator`
 (ids 1-100, one port lock per id) so concurrent test sessions and demos never cross-talk.
+`FASTRTPS_DEFAULT_PROFILES_FILE` points at config/fastdds_loopback.xml: Fast DDS binds the sockets it
+receives on to 127.0.0.1 (not 0.0.0.0 and the external interface); intra-host data still goes
+through shared memory.
 """
 import contextlib
 import os
+from pathlib import Path
 from typing import Dict, Iterator, Optional
+
+from contact_estimator.config import config_dir
+
+PROFILES_ENV = 'FASTRTPS_DEFAULT_PROFILES_FILE'     # Fast DDS 2.x (Jazzy)
+
+
+def loopback_profile() -> Path:
+    """The Fast DDS XML profile that keeps UDP on the loopback interface."""
+    path = config_dir() / 'fastdds_loopback.xml'
+    if not path.is_file():
+        raise FileNotFoundError(f'Fast DDS loopback profile not found: {path}')
+    return path
 
 
 def isolated_env(domain_id: int, base: Optional[Dict[str, str]] = None) -> Dict[str, str]:
@@ -17,6 +33,7 @@ def isolated_env(domain_id: int, base: Optional[Dict[str, str]] = None) -> Dict[
     env.pop('ROS_LOCALHOST_ONLY', None)
     env.pop('ROS_STATIC_PEERS', None)
     env.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
+    env[PROFILES_ENV] = str(loopback_profile())
     env.setdefault('PYTHONUNBUFFERED', '1')
     return env
 
@@ -48,4 +65,4 @@ def assert_isolated(env: Optional[Dict[str, str]] = None) -> None:
     env = os.environ if env is None else env
     if env.get('ROS_AUTOMATIC_DISCOVERY_RANGE') != 'LOCALHOST' or 'ROS_DOMAIN_ID' not in env:
         raise RuntimeError('refusing to start DDS: set ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST and a '
-                           'reserved ROS_DOMAIN_ID (see contact_estimator.ros_env.reserved_domain)')
+                           'reserved ROS_DOMAIN_ID (see contact_estimator.ros.ros_env.reserved_domain)')
