@@ -13,6 +13,11 @@ contact_estimator:
     input_topic: /contact/material_3/measured_state
     descriptor_topic: ''        # e.g. /contact/material_3/descriptor to follow announced materials
     frame_id: contact
+    # input range per channel: a value beyond is dropped as out_of_range (the material table
+    # reaches |delta| 0.50 m, |v| 2.9 m/s, |z| 0.015 m)
+    max_abs_delta: 10.0
+    max_abs_v: 100.0
+    max_abs_z: 1.0
     qos_depth: 1000
     wrench_topic: ~/wrench
     admissibility_topic: ~/admissibility

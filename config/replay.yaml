@@ -20,7 +20,9 @@ contact_replay:
     # include_topics: ['/contact/material_3/*']
     # remap: ['/topic:=/chatter']
     # wait_for_subscribers: ['*=1']
-    qos_depth: 1000
+    qos_depth: 1000            # a topic with more messages per pass gets that many (up to max_qos_depth)
+    max_qos_depth: 100000
+    ack_timeout: 5.0           # wait for acknowledgements rather than overrun the history
     wait_timeout: 10.0
     settle_time: 0.5
     exit_when_done: true

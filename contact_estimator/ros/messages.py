@@ -1,6 +1,6 @@
 """ROS message builders/parsers for the contact stream (message classes only, no rclpy node).
 
-Conventions (the brief's topic table; contact_topics.py writes the same into bags):
+Conventions (the brief's topic table, contact_estimator.data.topics; the same goes into bags):
   /contact/<material>/measured_state  sensor_msgs/msg/JointState    name=[delta, v, z], position=[δ, v, z]
   /contact/<material>/true_state      sensor_msgs/msg/JointState    ground truth
   /contact/<material>/applied_force   geometry_msgs/msg/WrenchStamped force.z = F_ext
@@ -17,18 +17,8 @@ import importlib
 import math
 from typing import Dict, Optional, Sequence, Tuple
 
-from contact_estimator.data.topics import (
-    FRAME_ID,
-    KINDS,
-    STATE_NAMES,
-    descriptor_msg,  # noqa: F401
-)
-
-
-def contact_topic(material: str, kind: str, prefix: str = '/contact') -> str:
-    if kind not in KINDS:
-        raise KeyError(f'unknown contact topic kind {kind!r}; known: {sorted(KINDS)}')
-    return f'{prefix.rstrip("/")}/{material}/{kind}'
+from contact_estimator.data.topics import FRAME_ID, descriptor_msg
+from contact_estimator.physics.lugre import STATE_NAMES
 
 
 def message_class(type_name: str):
@@ -103,7 +93,7 @@ def admissibility(stamp_ns: int, margin: float, admissible: bool, bound: float,
 
 
 def descriptor_status(material):
-    """DiagnosticStatus announcing a Material: the same content contact_topics writes into bags."""
+    """DiagnosticStatus announcing a Material: the same content data.topics.descriptor_msg writes into bags."""
     from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
     d = descriptor_msg(material)
     msg = DiagnosticStatus(level=bytes([d['level']]), name=d['name'], message=d['message'],
@@ -114,16 +104,17 @@ def descriptor_status(material):
 
 # ---------------------------------------------------------------- parsers
 def parse_joint_state(msg, names: Sequence[str] = STATE_NAMES) -> Tuple[Optional[tuple], str]:
-    """(values (3 floats), '') or (None, reason) where reason is 'malformed' or 'non_finite'."""
+    """(values (3 floats in `names` order), '') or (None, reason): 'malformed' (wrong length, names
+    that are not a permutation of `names`) or 'non_finite'. Never raises on any JointState."""
     position = msg.position
     if len(position) != len(names):
         return None, 'malformed'
-    msg_names = msg.name
-    if msg_names and list(msg_names) != list(names):
+    msg_names = list(msg.name)
+    if msg_names and msg_names != list(names):
         # Re-order by name when they are a permutation of the expected names.
         if sorted(msg_names) != sorted(names):
             return None, 'malformed'
-        position = [position[list(msg_names).index(n)] for n in names]
+        position = [position[msg_names.index(n)] for n in names]
     values = tuple(float(v) for v in position)
     for v in values:
         if not math.isfinite(v):
