@@ -1,4 +1,4 @@
-"""Shared fixtures: an isolated DDS domain for the whole test session, paths to real bags."""
+"""Shared fixtures: an isolated DDS domain for the whole test session, the real bags, a tiny model."""
 from pathlib import Path
 
 import pytest
@@ -37,3 +37,24 @@ def rclpy_context(ros_env):
         yield ctx
     finally:
         ctx.try_shutdown()
+
+
+@pytest.fixture(scope='session')
+def tiny_model(tmp_path_factory):
+    """A small data-only model trained here (seconds): 3 training materials + material_3 held out."""
+    from contact_estimator.config import deep_update, load_config
+    from contact_estimator.data.protocol import build_dataset
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    from contact_estimator.physics.materials import load_materials
+    from contact_estimator.training.config import training_config
+    from contact_estimator.training.trainer import train_model
+    mats = [m for m in load_materials() if m.name in ('material_1', 'material_2', 'material_3', 'material_4')]
+    cfg = deep_update(load_config('dataset'), {'time': {'t_end': 2.0}})
+    data = synthetic_contact_data(mats, cfg, noise_sigma=0.01, seed=1)
+    ds = build_dataset(data, 'sparse', None, dataset_cfg=cfg)
+    tc = training_config('quick', overrides={'schedule': {'stage1': {'epochs': 30}, 'stage2': {'epochs': 10},
+                                                          'stage3': {'max_iter': 3}}})
+    model = train_model(ds, 'data', tc, seed=0, progress=False)
+    path = tmp_path_factory.mktemp('model') / 'tiny.pt'
+    model.save(path, {'note': 'node tests tiny model'})
+    return path

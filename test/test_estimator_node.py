@@ -1,4 +1,5 @@
-"""Estimator node over real DDS: replay(synthetic) -> estimator -> recorder, and bad input.
+"""Estimator node over real DDS: replay(synthetic) -> estimator -> recorder, bad input, run-time
+parameters (test_estimator_input.py drives its callback in-process with generated messages).
 
 Oracles: the offline `ContactModel.predict` of the same checkpoint on the same inputs (the node must
 put exactly those numbers on the wire), the Coulomb cone rule |F_t| <= mu |F_n| + 0.01 N evaluated on
@@ -6,53 +7,14 @@ the published forces, and bags read back with rosbags. Every wait is bounded.
 """
 import signal
 import subprocess
-import sys
-import time
-from pathlib import Path
 
 import numpy as np
-import pytest
-import yaml
-
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from test_nodes_replay_record import output_of, read_rosbags, start, stop, wait_exit, wait_for_text  # noqa: E402
+from node_helpers import PY, Probe, diag_values, output_of, read_rosbags, start, stamps_of, stop, wait_exit, wait_for_text
 
 TOPIC = '/contact/material_3/measured_state'
 
 
-@pytest.fixture(scope='module')
-def tiny_model(tmp_path_factory):
-    """A small data-only model trained here (seconds): 3 training materials + material_3 held out."""
-    from contact_estimator.config import deep_update, load_config
-    from contact_estimator.data.protocol import build_dataset
-    from contact_estimator.data.synthetic import synthetic_contact_data
-    from contact_estimator.physics.materials import load_materials
-    from contact_estimator.training.config import training_config
-    from contact_estimator.training.trainer import train_model
-    mats = [m for m in load_materials() if m.name in ('material_1', 'material_2', 'material_3', 'material_4')]
-    cfg = deep_update(load_config('dataset'), {'time': {'t_end': 2.0}})
-    data = synthetic_contact_data(mats, cfg, noise_sigma=0.01, seed=1)
-    ds = build_dataset(data, 'sparse', None, dataset_cfg=cfg)
-    tc = training_config('quick', overrides={'schedule': {'stage1': {'epochs': 30}, 'stage2': {'epochs': 10},
-                                                          'stage3': {'max_iter': 3}}})
-    model = train_model(ds, 'data', tc, seed=0, progress=False)
-    path = tmp_path_factory.mktemp('model') / 'tiny.pt'
-    model.save(path, {'note': 'test_nodes_estimator tiny model'})
-    return path
-
-
-def stamps_of(msgs):
-    return np.array([m.header.stamp.sec * 10**9 + m.header.stamp.nanosec for m in msgs], dtype=np.int64)
-
-
-def diag_values(arr):
-    status = arr.status[0]
-    level = status.level
-    level = level[0] if isinstance(level, (bytes, bytearray)) else int(level)
-    return level, status.message, {kv.key: kv.value for kv in status.values}
-
-
-def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
+def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model, rclpy_context):
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import Vector3Stamped, WrenchStamped
     from rclpy.serialization import deserialize_message
@@ -63,6 +25,7 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
     from contact_estimator.ros.estimator_node import file_sha256
 
     bag = tmp_path / 'live_bag'
+    probe = Probe(rclpy_context, prefix='/pipeline_probe')
     est = start('estimator_node', 'contact_estimator',
                 {'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': TOPIC},
                 ros_env, tmp_path, 'est')
@@ -79,10 +42,13 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
                     ros_env, tmp_path, 'rep')
         assert wait_exit(rep, 60) == 0, output_of(rep)
         assert 'timed out' not in output_of(rep)
-        time.sleep(1.5)   # the last estimates and one more diagnostics message
+        # The last estimates and a diagnostics message that counts them all.
+        probe.spin_until(lambda: probe.last_diag()[2].get('estimated') == '201', 30,
+                         f'diagnostics with 201 estimates; last {probe.last_diag()}')
         assert est.poll() is None, output_of(est)
         assert stop(est, signal.SIGINT) == 0, output_of(est)
     finally:
+        probe.close()
         if est.poll() is None:
             stop(est)
         assert stop(rec, signal.SIGINT) == 0, output_of(rec)
@@ -159,66 +125,6 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model):
     assert np.all(np.isfinite(retrained.predict('material_3', t).f_n))
 
 
-class Probe:
-    """In-process test node: publishes raw input, collects outputs, calls parameter services."""
-
-    def __init__(self, context, prefix='/bad'):
-        import rclpy
-        from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-        from geometry_msgs.msg import WrenchStamped
-        from rclpy.executors import SingleThreadedExecutor
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-        from sensor_msgs.msg import JointState
-        self.node = rclpy.create_node('bad_input_probe', context=context)
-        self.executor = SingleThreadedExecutor(context=context)
-        self.executor.add_node(self.node)
-        qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
-        self.pub = self.node.create_publisher(JointState, f'{prefix}/measured_state', qos)
-        self.pub_desc = self.node.create_publisher(
-            DiagnosticStatus, f'{prefix}/descriptor',
-            QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        self.wrench, self.diags = [], []
-        self.node.create_subscription(WrenchStamped, '/contact_estimator/wrench', self.wrench.append, qos)
-        self.node.create_subscription(DiagnosticArray, '/diagnostics', self.diags.append, 100)
-
-    def spin_until(self, cond, timeout, what):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if cond():
-                return
-            self.executor.spin_once(timeout_sec=0.05)
-        pytest.fail(f'timed out after {timeout} s waiting for {what}')
-
-    def call(self, srv_type, name, request, timeout=20.0):
-        client = self.node.create_client(srv_type, name)
-        self.spin_until(lambda: client.service_is_ready(), timeout, f'service {name}')
-        future = client.call_async(request)
-        self.spin_until(future.done, timeout, f'response of {name}')
-        self.node.destroy_client(client)
-        return future.result()
-
-    def set_params(self, **values):
-        from rcl_interfaces.srv import SetParametersAtomically
-        from rclpy.parameter import Parameter
-        req = SetParametersAtomically.Request()
-        req.parameters = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
-        return self.call(SetParametersAtomically, '/contact_estimator/set_parameters_atomically', req).result
-
-    def send(self, stamp_ns, values, frame='contact', names=('delta', 'v', 'z')):
-        from contact_estimator.ros.messages import joint_state
-        msg = joint_state(stamp_ns, values, frame)
-        msg.name = list(names)
-        self.pub.publish(msg)
-
-    def last_diag(self):
-        return diag_values(self.diags[-1]) if self.diags else (None, '', {})
-
-    def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
-
-
 def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tiny_model, rclpy_context):
     from std_srvs.srv import Trigger
 
@@ -266,16 +172,22 @@ def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tin
         probe.send(t0 + 10 * ms, [0.001, 0.0, 0.0])             # duplicate
         probe.send(t0 + 30 * ms, [0.001, 0.0, 0.0], frame='world')   # wrong_frame
         probe.send(t0 + 31 * ms, [0.001, 0.0, 0.0], names=('a', 'b', 'c'))  # malformed
+        probe.send(t0 + 32 * ms, [1.5e154, 0.0, 0.0])           # out_of_range (was: OverflowError, rc 1)
+        probe.send(t0 + 33 * ms, [0.001, 1e300, 0.0])           # out_of_range
+        probe.send(t0 + 34 * ms, [0.001, 0.0, 1e30])            # out_of_range (was: accepted, RMS 3.4e29)
         probe.send(t0 + 40 * ms, [0.001, 0.01, 0.0])            # valid, t = 0.04
         from diagnostic_msgs.msg import DiagnosticStatus
         probe.pub_desc.publish(DiagnosticStatus(name='material_unobtainium'))   # unknown material
         probe.spin_until(lambda: len(probe.wrench) >= 3, 20, '3 estimates')
         want = {'dropped_non_finite': '2', 'dropped_out_of_order': '1', 'dropped_duplicate': '1',
                 'dropped_wrong_frame': '1', 'dropped_malformed': '1', 'descriptors_unknown_material': '1',
-                'estimated': '3', 'dropped_no_model': '2', 'received': '11'}
+                'dropped_out_of_range': '3', 'estimated': '3', 'dropped_no_model': '2', 'received': '14'}
         probe.spin_until(lambda: all(probe.last_diag()[2].get(k) == v for k, v in want.items()), 20,
                          f'diagnostic counts {want}; last {probe.last_diag()}')
         assert [stamps_of([w])[0] - t0 for w in probe.wrench] == [0, 10 * ms, 40 * ms]
+        # The running state error saw only the valid samples: finite, of the size of the model error.
+        rms = [float(probe.last_diag()[2][f'state_rms_error_{n}']) for n in ('delta', 'v', 'z')]
+        assert all(np.isfinite(rms)) and max(rms) < 1.0, rms
         mat3 = model.material('material_3')
         pred = model.predict(mat3, np.array([0.0, 0.01, 0.04]))
         np.testing.assert_allclose([w.wrench.force.z for w in probe.wrench], pred.f_n, rtol=1e-5, atol=1e-4)
@@ -307,29 +219,63 @@ def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tin
     log = output_of(est)
     assert rc == 0, log
     assert 'Traceback' not in log, log
-    for reason in ('non_finite', 'out_of_order', 'duplicate', 'wrong_frame', 'malformed'):
+    for reason in ('non_finite', 'out_of_order', 'duplicate', 'wrong_frame', 'malformed', 'out_of_range'):
         assert f'dropped input ({reason},' in log, f'{reason} not logged:\n{log}'
 
 
-def test_demo_live_part_with_given_model(ros_env, tmp_path, tiny_model):
-    """`contact-estimator demo --model M`: generate -> replay/estimator/recorder -> summary, rc 0.
-    (The training step of the demo is the trainer's own, tested with the models.)"""
-    out = tmp_path / 'demo'
-    proc = subprocess.run([sys.executable, '-m', 'contact_estimator.demo', '--model', str(tiny_model),
-                           '--rate', '4', '--out', str(out)], env=ros_env, capture_output=True, text=True,
-                          timeout=240)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    summary = yaml.safe_load((out / 'summary.json').read_text())
-    assert summary['messages_in'] == 501 and summary['estimates_out'] == 501
-    assert summary['one_estimate_per_input'] and summary['matched_with_truth'] == 501
-    assert summary['model_trained_in_this_run'] is False and 'not trained here' in proc.stdout
-    assert np.isfinite(summary['force_mae_n']) and 0.0 <= summary['admissible_share'] <= 1.0
-    # The summary's MAE is the one computed independently from the recorded bag with rosbags.
-    from geometry_msgs.msg import WrenchStamped
-    from rclpy.serialization import deserialize_message
-    rec = read_rosbags(Path(summary['live_bag']))
-    est = {stamps_of([m])[0]: m for m in (deserialize_message(b, WrenchStamped)
-                                           for b in rec['/contact_estimator/wrench'][1])}
-    truth = [deserialize_message(b, WrenchStamped) for b in rec['/contact/material_3/true_wrench'][1]]
-    mae = np.mean([abs(est[stamps_of([t])[0]].wrench.force.z - t.wrench.force.z) for t in truth])
-    assert abs(mae - summary['force_mae_n']) < 1e-6 * max(1.0, mae)
+def test_descriptor_set_one_parameter_at_a_time(ros_env, tmp_path, tiny_model, rclpy_context):
+    """Ordinary SetParameters (what `ros2 param set` sends) sets k, sigma0, mu, v_s one at a time:
+    each is accepted, the previous material stays (diagnostics say what is missing) until all four
+    are > 0, then the descriptor applies. Was: each rejected while the other three were still 0."""
+    from contact_estimator.models.contact_model import ContactModel
+    est = start('estimator_node', 'contact_estimator',
+                {'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': '/one/measured_state',
+                 'diagnostics_period': 0.2}, ros_env, tmp_path, 'est_one')
+    probe = Probe(rclpy_context, prefix='/one')
+    model = ContactModel.load(tiny_model)
+    custom = {'k': 2500.0, 'sigma0': 150.0, 'mu': 0.42, 'v_s': 0.011}
+    t0, ms = 1_800_000_000_000_000_000, 1_000_000
+    try:
+        probe.spin_until(lambda: probe.pub.get_subscription_count() >= 1, 45, 'the estimator subscription')
+        sent = 0
+        for i, (key, value) in enumerate(custom.items()):
+            res = probe.set_param(key, value)
+            assert res.successful, (key, res.reason)
+            missing = list(custom)[i + 1:]
+            probe.send(t0 + sent * 10 * ms, [0.001, 0.01, 0.0])
+            sent += 1
+            probe.spin_until(lambda: len(probe.wrench) >= sent, 20, f'estimate after setting {key}')
+            want = model.predict(custom if not missing else model.material('material_3'), (sent - 1) * 0.01)
+            got = probe.wrench[-1].wrench.force.z
+            assert abs(got - float(want.f_n)) <= 1e-5 * abs(float(want.f_n)) + 1e-4, (key, got, want.f_n)
+            if missing:
+                probe.spin_until(lambda: ', '.join(missing) + ' still 0' in probe.last_diag()[2].get(
+                    'material_pending', ''), 20, f'pending descriptor in diagnostics after {key}')
+                level, message, vals = probe.last_diag()
+                assert level == 1 and 'still 0' in message and vals['material'] == 'material_3', message
+        probe.spin_until(lambda: probe.last_diag()[2].get('material_pending') == '' and
+                         probe.last_diag()[0] == 0, 20, 'the applied descriptor in diagnostics')
+        assert probe.last_diag()[2]['material_descriptor'] == 'k=2500, sigma0=150, mu=0.42, v_s=0.011'
+        # A value that can never be valid is still rejected, naming it; the descriptor stays.
+        res = probe.set_param('mu', -0.5)
+        assert not res.successful and 'mu must be finite and > 0' in res.reason, res.reason
+        # Back to the name: all four to 0 again, one at a time.
+        for key in custom:
+            assert probe.set_param(key, 0.0).successful
+        probe.spin_until(lambda: probe.last_diag()[2].get('material_descriptor', '').startswith('k=6000'), 20,
+                         'material_3 from the name again')
+    finally:
+        probe.close()
+        rc = stop(est, signal.SIGINT)
+    assert rc == 0 and 'Traceback' not in output_of(est), output_of(est)
+
+
+def test_estimator_help_and_bad_parameters(ros_env):
+    proc = subprocess.run([PY, '-m', 'contact_estimator.ros.estimator_node', '--help'], env=ros_env,
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    assert 'ROS node "contact_estimator"' in proc.stdout and 'max_abs_delta' in proc.stdout
+    proc = subprocess.run([PY, '-m', 'contact_estimator.ros.estimator_node', '--ros-args', '-p',
+                           'max_abs_v:=0.0'], env=ros_env, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 1 and 'max_abs_v must be finite and > 0' in proc.stderr, proc.stderr
+    assert 'Traceback' not in proc.stderr

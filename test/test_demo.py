@@ -1,0 +1,32 @@
+"""`contact-estimator demo` end to end (with a given model: the training step is the trainer's own)."""
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import yaml
+from node_helpers import read_rosbags, stamps_of
+
+
+def test_demo_live_part_with_given_model(ros_env, tmp_path, tiny_model):
+    """`contact-estimator demo --model M`: generate -> replay/estimator/recorder -> summary, rc 0.
+    (The training step of the demo is the trainer's own, tested with the models.)"""
+    out = tmp_path / 'demo'
+    proc = subprocess.run([sys.executable, '-m', 'contact_estimator.demo', '--model', str(tiny_model),
+                           '--rate', '4', '--out', str(out)], env=ros_env, capture_output=True, text=True,
+                          timeout=240)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    summary = yaml.safe_load((out / 'summary.json').read_text())
+    assert summary['messages_in'] == 501 and summary['estimates_out'] == 501
+    assert summary['one_estimate_per_input'] and summary['matched_with_truth'] == 501
+    assert summary['model_trained_in_this_run'] is False and 'not trained here' in proc.stdout
+    assert np.isfinite(summary['force_mae_n']) and 0.0 <= summary['admissible_share'] <= 1.0
+    # The summary's MAE is the one computed independently from the recorded bag with rosbags.
+    from geometry_msgs.msg import WrenchStamped
+    from rclpy.serialization import deserialize_message
+    rec = read_rosbags(Path(summary['live_bag']))
+    est = {stamps_of([m])[0]: m for m in (deserialize_message(b, WrenchStamped)
+                                           for b in rec['/contact_estimator/wrench'][1])}
+    truth = [deserialize_message(b, WrenchStamped) for b in rec['/contact/material_3/true_wrench'][1]]
+    mae = np.mean([abs(est[stamps_of([t])[0]].wrench.force.z - t.wrench.force.z) for t in truth])
+    assert abs(mae - summary['force_mae_n']) < 1e-6 * max(1.0, mae)
