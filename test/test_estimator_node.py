@@ -22,7 +22,7 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model, rclpy
 
     from contact_estimator.models.contact_model import ContactModel
     from contact_estimator.physics.materials import load_materials, lookup
-    from contact_estimator.ros.estimator_node import file_sha256
+    from contact_estimator.config import file_sha256
 
     bag = tmp_path / 'live_bag'
     probe = Probe(rclpy_context, prefix='/pipeline_probe')

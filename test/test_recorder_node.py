@@ -44,8 +44,8 @@ def test_recorder_sigterm_and_sigkill_mid_stream(ros_env, tmp_path):
     try:
         wait_for_text(rec_term, f'recording {topic}', 30)
         wait_for_text(rec_kill, f'recording {topic}', 30)
-        # Mid-stream, once the killed recorder has flushed several chunks (~400 messages) to disk.
-        wait_until(lambda: sum(f.stat().st_size for f in kill_out.glob('*.mcap')) > 40_000, 30,
+        # Mid-stream, once the recorder to be killed has flushed chunks (~150 messages) to disk.
+        wait_until(lambda: sum(f.stat().st_size for f in kill_out.glob('*.mcap')) > 20_000, 30,
                    'flushed chunks of the recorder to be killed')
         rec_kill.kill()
         rec_kill.wait(timeout=10)

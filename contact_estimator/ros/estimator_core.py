@@ -12,12 +12,12 @@
 - `EstimatorStats`: drop counters by reason, latency windows, running state error, and the
   diagnostics key/values with the status level and message.
 """
-import hashlib
 import math
 import time
 from dataclasses import dataclass
 from typing import Dict, Mapping, Optional, Sequence, Tuple
 
+from contact_estimator.config import file_sha256
 from contact_estimator.physics.lugre import STATE_NAMES
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, load_materials, lookup
 from contact_estimator.ros.stats import RateMeter, RunningError, Window
@@ -36,14 +36,6 @@ class DescriptorPending(Exception):
         self.missing = list(missing)
         super().__init__(f'explicit material descriptor incomplete: {", ".join(self.missing)} still 0 '
                          f'(it takes effect once k, sigma0, mu, v_s are all > 0)')
-
-
-def file_sha256(path) -> str:
-    h = hashlib.sha256()
-    with open(path, 'rb') as f:
-        for block in iter(lambda: f.read(1 << 20), b''):
-            h.update(block)
-    return h.hexdigest()
 
 
 def load_model(path: str):

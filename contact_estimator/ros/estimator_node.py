@@ -43,7 +43,6 @@ from contact_estimator.ros.estimator_core import (
     InputLimits,
     OnsetClock,
     describe_material,
-    file_sha256,
     load_model,
     resolve_material,
     stamp_ns,
@@ -57,8 +56,7 @@ from contact_estimator.ros.node_runtime import (
     run_node,
 )
 
-__all__ = ['NODE_NAME', 'PARAMS', 'REASONS', 'SAMPLE_DROP_REASONS', 'ContactEstimatorNode', 'file_sha256',
-           'main']
+__all__ = ['NODE_NAME', 'PARAMS', 'REASONS', 'SAMPLE_DROP_REASONS', 'ContactEstimatorNode', 'main']
 
 NODE_NAME = 'contact_estimator'
 MATERIAL_PARAMS = ('material',) + DESCRIPTOR_KEYS

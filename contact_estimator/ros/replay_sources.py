@@ -11,7 +11,7 @@ from typing import Dict, Iterator, List, Optional, Sequence, Tuple
 
 from contact_estimator.bags.metadata import POLICIES
 from contact_estimator.bags.reader import BagReader
-from contact_estimator.config import deep_update, load_yaml
+from contact_estimator.config import load_config
 from contact_estimator.data.synthetic import synthetic_contact_data
 from contact_estimator.data.topics import DEFAULT_ONSET_NS, KINDS, topic_name
 from contact_estimator.physics.lugre import contact_forces
@@ -54,9 +54,8 @@ class SyntheticSource:
                  dataset_config: str, t_end: float, frame_id: str, prefix: str):
         if not materials:
             raise ValueError('parameter materials is empty: name at least one material')
-        cfg = load_yaml(dataset_config)
-        if t_end > 0:
-            cfg = deep_update(cfg, {'time': {'t_end': float(t_end)}})
+        cfg = load_config('dataset', dataset_config,
+                          overrides={'time': {'t_end': float(t_end)}} if t_end > 0 else None)
         table = load_materials()
         try:
             mats = [lookup(table, name) for name in materials]
