@@ -43,6 +43,7 @@
        (the reference ODE solver of the tests and the physics benchmark), colcon (the packaging
        test builds the package with it), rosdep and rosdistro (the rosdep check itself). -->
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-rosbags-pip</test_depend>
   <test_depend>test_msgs</test_depend>
 

@@ -3,7 +3,7 @@
 # Every parameter and its meaning: contact-estimator estimator --help
 contact_estimator:
   ros__parameters:
-    model_path: ''              # checkpoint from `contact-estimator train` (set it at run time too)
+    model_path: ''              # checkpoint from `contact-estimator trainer` (set it at run time too)
     material: material_3        # name from config/materials.yaml (or the model's table)
     # explicit descriptor of an unseen material (all four > 0: used instead of the name)
     k: 0.0

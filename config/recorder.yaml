@@ -1,6 +1,6 @@
 # Parameters of the recorder node (contact_recorder). Load with:
-#   contact-estimator record --ros-args --params-file config/recorder.yaml
-# Every parameter and its meaning: contact-estimator record --help
+#   contact-estimator recorder --ros-args --params-file config/recorder.yaml
+# Every parameter and its meaning: contact-estimator recorder --help
 contact_recorder:
   ros__parameters:
     output: ''                  # '' = ./bags/recording_<UTC time>

@@ -53,7 +53,9 @@ class Prediction:
 
 
 def _silu(x):
-    return x / (1.0 + np.exp(-x))
+    # exp(-x) overflows to inf for x < -88 (float32): the quotient is then the exact limit -0
+    with np.errstate(over='ignore'):
+        return x / (1.0 + np.exp(-x))
 
 
 def _softplus(x):

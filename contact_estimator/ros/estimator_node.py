@@ -327,7 +327,7 @@ class ContactEstimatorNode(Node):
 
 
 def main(argv=None) -> int:
-    return run_node(lambda ctx: ContactEstimatorNode(context=ctx), argv, prog='estimator',
+    return run_node(lambda ctx: ContactEstimatorNode(context=ctx), argv,
                     node_name=NODE_NAME, description=__doc__.strip(), params=PARAMS,
                     params_file='config/estimator.yaml')
 

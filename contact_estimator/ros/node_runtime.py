@@ -12,6 +12,7 @@ Parameters are declared with dynamic typing and coerced here, so `rate:=2` and `
 and a wrong type gives an error naming the parameter instead of a type-mismatch traceback.
 """
 import math
+import os
 import signal
 import sys
 import threading
@@ -141,9 +142,12 @@ def non_ros_args(argv: Sequence[str]) -> List[str]:
     return remove_ros_args(['prog'] + list(argv))[1:]
 
 
-def run_node(make_node: Callable, argv: Optional[Sequence[str]], *, prog: str, node_name: str,
-             description: str, params: Sequence[Param], params_file: str) -> int:
-    """Parse argv, build the node with `make_node(context)`, spin until stopped; return the rc."""
+def run_node(make_node: Callable, argv: Optional[Sequence[str]], *, node_name: str,
+             description: str, params: Sequence[Param], params_file: str,
+             prog: Optional[str] = None) -> int:
+    """Parse argv, build the node with `make_node(context)`, spin until stopped; return the rc.
+    Usage and error lines name the command as invoked (`prog`, default basename of sys.argv[0])."""
+    prog = prog or os.path.basename(sys.argv[0])
     argv = list(sys.argv[1:] if argv is None else argv)
     if split_help(argv):
         print(help_text(prog, node_name, description, params, params_file))

@@ -228,7 +228,7 @@ class ContactRecorder(Node):
 
 
 def main(argv=None) -> int:
-    return run_node(lambda ctx: ContactRecorder(context=ctx), argv, prog='recorder', node_name=NODE_NAME,
+    return run_node(lambda ctx: ContactRecorder(context=ctx), argv, node_name=NODE_NAME,
                     description=__doc__.strip(), params=PARAMS, params_file='config/recorder.yaml')
 
 

@@ -274,7 +274,7 @@ class ContactReplay(Node):
 
 
 def main(argv=None) -> int:
-    return run_node(lambda ctx: ContactReplay(context=ctx), argv, prog='replay', node_name=NODE_NAME,
+    return run_node(lambda ctx: ContactReplay(context=ctx), argv, node_name=NODE_NAME,
                     description=__doc__.strip(), params=PARAMS, params_file='config/replay.yaml')
 
 
