@@ -14,7 +14,6 @@ import argparse
 import json
 import os
 import signal
-import subprocess
 import sys
 import time
 from contextlib import contextmanager
@@ -22,7 +21,15 @@ from pathlib import Path
 from typing import List, Optional
 
 import numpy as np
-import yaml
+
+from contact_estimator.ros.launch import (
+    NodeTimeout,
+    node_output,
+    start_node,
+    stop_node,
+    wait_for_output,
+    wait_node,
+)
 
 
 class DemoError(RuntimeError):
@@ -59,56 +66,26 @@ def demo_domain():
             yield env
 
 
-class NodeProcess:
-    def __init__(self, module: str, node: str, params: dict, env: dict, out: Path, tag: str):
-        self.tag = tag
-        self.params_file = out / f'{tag}.params.yaml'
-        self.params_file.write_text(yaml.safe_dump({node: {'ros__parameters': params}}))
-        self.log_path = out / f'{tag}.log'
-        self._log = open(self.log_path, 'w')
-        package_root = str(Path(__file__).resolve().parent.parent)
-        env = dict(env)
-        env['PYTHONPATH'] = os.pathsep.join(filter(None, [package_root, env.get('PYTHONPATH')]))
-        self.proc = subprocess.Popen([sys.executable, '-m', f'contact_estimator.ros.{module}', '--ros-args',
-                                      '--params-file', str(self.params_file)], env=env,
-                                     stdout=self._log, stderr=subprocess.STDOUT)
+def _start(module: str, node: str, params: dict, env: dict, out: Path, tag: str):
+    proc = start_node(module, node, params, env, out, tag)
+    proc.tag = tag
+    return proc
 
-    def text(self) -> str:
-        self._log.flush()
-        return self.log_path.read_text(errors='replace')
 
-    def wait_for(self, text: str, timeout: float) -> None:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if text in self.text():
-                return
-            if self.proc.poll() is not None:
-                raise DemoError(f'{self.tag} exited (rc {self.proc.returncode}) before "{text}"; '
-                                f'see {self.log_path}')
-            time.sleep(0.1)
-        raise DemoError(f'{self.tag}: "{text}" not seen within {timeout:.0f} s; see {self.log_path}')
+def _wait_for(proc, text: str, timeout: float) -> None:
+    if not wait_for_output(proc, text, timeout):
+        state = f'exited (rc {proc.returncode})' if proc.poll() is not None else 'still running'
+        raise DemoError(f'{proc.tag}: "{text}" not seen within {timeout:.0f} s ({state}); '
+                        f'see {proc.log_path}')
 
-    def wait(self, timeout: float) -> int:
-        try:
-            return self.proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            raise DemoError(f'{self.tag} did not finish within {timeout:.0f} s; see {self.log_path}') from None
 
-    def stop(self, timeout: float = 20.0) -> int:
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)
-        try:
-            return self.proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait(timeout=10)
-            raise DemoError(f'{self.tag} ignored SIGINT for {timeout:.0f} s (killed); see {self.log_path}') from None
-
-    def kill(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.kill()
-            self.proc.wait(timeout=10)
-        self._log.close()
+def _wait(proc, timeout: float, sig=None) -> int:
+    """Exit code (after sending `sig`, if given) within `timeout` s, else DemoError (killed)."""
+    try:
+        return stop_node(proc, sig, timeout) if sig is not None else wait_node(proc, timeout)
+    except NodeTimeout:
+        raise DemoError(f'{proc.tag} did not finish within {timeout:.0f} s (killed); '
+                        f'see {proc.log_path}') from None
 
 
 def run_live(dataset: Path, model: Path, material: str, rate: float, out: Path, timeout: float) -> dict:
@@ -116,45 +93,48 @@ def run_live(dataset: Path, model: Path, material: str, rate: float, out: Path, 
     from contact_estimator.data.topics import topic_name
     measured = topic_name(material, 'measured_state')
     live_bag = out / 'live_bag'
-    procs: List[NodeProcess] = []
+    procs = []
     with demo_domain() as env:
         print(f'  DDS: ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}, discovery range LOCALHOST', flush=True)
         try:
-            est = NodeProcess('estimator_node', 'contact_estimator',
-                              {'model_path': str(model), 'material': material, 'input_topic': measured},
-                              env, out, 'estimator')
+            est = _start('estimator_node', 'contact_estimator',
+                         {'model_path': str(model), 'material': material, 'input_topic': measured},
+                         env, out, 'estimator')
             procs.append(est)
-            rec = NodeProcess('recorder_node', 'contact_recorder',
-                              {'output': str(live_bag), 'overwrite': True, 'discovery_period': 0.2,
-                               'topics': [f'/contact/{material}/*', '/contact_estimator/*', '/diagnostics']},
-                              env, out, 'recorder')
+            rec = _start('recorder_node', 'contact_recorder',
+                         {'output': str(live_bag), 'overwrite': True, 'discovery_period': 0.2,
+                          'topics': [f'/contact/{material}/*', '/contact_estimator/*', '/diagnostics']},
+                         env, out, 'recorder')
             procs.append(rec)
             for topic in ('wrench', 'admissibility', 'state'):
-                rec.wait_for(f'recording /contact_estimator/{topic}', 60)
-            rep = NodeProcess('replay_node', 'contact_replay',
-                              {'source': 'bag', 'bag_path': str(dataset), 'rate': float(rate),
-                               'stamp_mode': 'shift', 'include_topics': [f'/contact/{material}/*'],
-                               'wait_for_subscribers': ['*=1', f'{measured}=2'], 'wait_timeout': 30.0},
-                              env, out, 'replay')
+                _wait_for(rec, f'recording /contact_estimator/{topic}', 60)
+            rep = _start('replay_node', 'contact_replay',
+                         {'source': 'bag', 'bag_path': str(dataset), 'rate': float(rate),
+                          'stamp_mode': 'shift', 'include_topics': [f'/contact/{material}/*'],
+                          'wait_for_subscribers': ['*=1', f'{measured}=2'], 'wait_timeout': 30.0},
+                         env, out, 'replay')
             procs.append(rep)
             t0 = time.monotonic()
-            rc_rep = rep.wait(timeout)
+            rc_rep = _wait(rep, timeout)
             wall = time.monotonic() - t0
             if rc_rep != 0:
                 raise DemoError(f'replay exited with rc {rc_rep}; see {rep.log_path}')
-            if 'timed out' in rep.text():
+            if 'timed out' in node_output(rep):
                 raise DemoError(f'replay started before every subscriber was matched; see {rep.log_path}')
             time.sleep(1.5)   # last estimates in flight, one more diagnostics message
-            rcs = {'estimator': est.stop(), 'recorder': rec.stop()}
+            rcs = {'estimator': _wait(est, 20.0, signal.SIGINT),
+                   'recorder': _wait(rec, 20.0, signal.SIGINT)}
             bad = {k: v for k, v in rcs.items() if v != 0}
             if bad:
                 raise DemoError(f'nodes exited with non-zero status {bad}; logs in {out}')
             for p in procs:
-                if 'Traceback' in p.text():
+                if 'Traceback' in node_output(p):
                     raise DemoError(f'{p.tag} logged a traceback; see {p.log_path}')
         finally:
             for p in procs:
-                p.kill()
+                if p.poll() is None:
+                    p.kill()
+                    p.wait(timeout=10)
     return {'live_bag': live_bag, 'replay_wall_s': wall, 'logs': [str(p.log_path) for p in procs]}
 
 

@@ -12,7 +12,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from contact_estimator.ros.launch import NodeTimeout, node_output, start_node, wait_node
+from contact_estimator.ros.launch import (
+    NodeTimeout,
+    node_output,
+    start_node,
+    wait_for_output,
+    wait_node,
+)
 
 REPO = Path(__file__).resolve().parent.parent
 PY = sys.executable
@@ -35,14 +41,8 @@ def stop(proc, sig=signal.SIGINT, timeout=20.0) -> int:
 
 
 def wait_for_text(proc, text: str, timeout: float) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if text in output_of(proc):
-            return
-        if proc.poll() is not None:
-            break
-        time.sleep(0.1)
-    pytest.fail(f'{text!r} not seen within {timeout} s (rc={proc.poll()}):\n{output_of(proc)[-3000:]}')
+    if not wait_for_output(proc, text, timeout):
+        pytest.fail(f'{text!r} not seen within {timeout} s (rc={proc.poll()}):\n{output_of(proc)[-3000:]}')
 
 
 # ---------------------------------------------------------------- independent readers

@@ -21,8 +21,6 @@ Ratios against the echo node: throughput, p99 latency. Also single-sample Contac
 Goals (issue 6): 0 drops at 1 kHz, p99 added latency <= 1 ms, throughput >= 0.9x echo, inference <= 50 us.
 """
 import os
-import signal
-import subprocess
 import sys
 import tempfile
 import threading
@@ -30,6 +28,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from contact_estimator.ros.launch import NodeTimeout, start_process, stop_node
 
 GOALS = {'drops_at_1khz': 0, 'p99_added_latency_us': 1000.0, 'throughput_vs_echo': 0.9,
          'single_sample_inference_us': 50.0}
@@ -193,21 +193,11 @@ def _measure(driver, rate_hz, duration_s, burst):
     return {'fixed_rate': fixed, 'saturation': sat}
 
 
-def _start(cmd, env, log_path):
-    log = open(log_path, 'w')
-    return subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT), log
-
-
-def _stop(proc, log):
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait(timeout=10)
-    log.close()
-    return proc.returncode
+def _stop(proc):
+    try:
+        return stop_node(proc)
+    except NodeTimeout:
+        return proc.returncode
 
 
 def _inference_us(model_path, n=3000):
@@ -278,11 +268,11 @@ def run(quick: bool = False) -> dict:
                 nodes['estimator_single_threaded'] = est_cmd + ['-p', 'executor:=single_threaded']
                 nodes['echo_events'] = nodes['echo'] + ['--events']
             for name, cmd in nodes.items():
-                proc, log = _start(cmd, env, tmp / f'{name}.log')
+                proc = start_process(cmd, env, tmp / f'{name}.log')
                 try:
                     res = _measure(driver, rate_hz, duration_s, burst)
                 finally:
-                    rc = _stop(proc, log)
+                    rc = _stop(proc)
                 res['exit_code'] = rc
                 results[name] = res
         finally:
