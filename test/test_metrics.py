@@ -46,9 +46,6 @@ def test_violation_rate_epsilon_rule():
 
 def test_ratios_and_reductions():
     assert metrics.relative_gap(1.05, 1.0) == pytest.approx(0.05)
-    assert metrics.percent_reduction(0.10, 0.04) == pytest.approx(60.0)
-    assert metrics.relative_improvement(2.0, 1.5) == pytest.approx(0.25)
-    assert math.isnan(metrics.percent_reduction(0.0, 0.1))
     assert math.isnan(metrics.relative_gap(1.0, 0.0))
 
 

@@ -13,7 +13,6 @@ Definitions (every one is checked against hand-computed values in test/test_metr
       rms = sqrt((sum R1^2 + sum R2^2 + sum R3^2) / (3 N))  (unscaled: no adaptive weights).
 - `violation_rate`: fraction of samples with |F_t| > mu |F_n| + eps (eps = 0.01 N).
 - `relative_gap(a, b)`: a / b - 1 (zero-shot error relative to the regular materials' error).
-- `percent_reduction(before, after)`: 100 (before - after) / before.
 - UDE recovery of c_n from g(v): `models.recovery.ude_recovery`.
 - `state_nmae(model, materials, samples, scales)`: per-channel nMAE of a model's predicted state.
 - `mean_std(values)`: mean and sample standard deviation (ddof = 1; 0.0 for a single value) over
@@ -100,18 +99,6 @@ def relative_gap(value, reference) -> float:
     if reference == 0 or not np.isfinite(reference):
         return float('nan')
     return value / reference - 1.0
-
-
-def percent_reduction(before, after) -> float:
-    before, after = float(before), float(after)
-    if before == 0 or not np.isfinite(before):
-        return float('nan')
-    return 100.0 * (before - after) / before
-
-
-def relative_improvement(baseline, candidate) -> float:
-    """Fractional error reduction of `candidate` against `baseline` (> 0: candidate better)."""
-    return percent_reduction(baseline, candidate) / 100.0
 
 
 def mean_std(values: Iterable[float]) -> Tuple[float, float, int]:

@@ -173,23 +173,65 @@ def table_weights(R: Results) -> str:
 
 
 # ----------------------------------------------------------------------------- the report
-def build_report(results: dict, figures: Sequence = ()) -> str:
-    R = Results(results)
-    cfg = R.cfg
-    vers = results.get('versions') or {}
-    cells = results.get('cells') or {}
-    ok = [c for c in cells.values() if c.get('status') == 'ok']
-    grid_cells = results.get('grid_cells') or []
-    missing = [c for c in grid_cells if (cells.get(c) or {}).get('status') != 'ok']
-    grid = cfg.get('grid') or {}
-    wall = sum(c.get('wall_s', 0) for c in ok)
+METRICS_NOTE = (
+    '- Metrics: MAE against the noise-free ground truth on the test split (training materials; '
+    'in extrapolation the window t > split time); RMS residual = unscaled RMS over R1, R2, R3 of '
+    'the predictions at the test timestamps (central differences, Δt = {dt} s, true c_n); '
+    'violations = share of test samples with |F_t| > μ|F_n| + 0.01 N; nMAE = MAE / std of the '
+    'material\'s ground-truth δ (scale-free, to compare materials); the paper column gives the '
+    'published value where the issues state it, else "{na}".')
+TABLE2_NOTE = ('Violation rates on the test split; "ground truth (floor)" applies the same rule to '
+               'the exact forces at those samples. Reduction and cost are computed per seed.')
+TABLE3_NOTE = ('Regular = training materials on the test split; zero-shot = every sample of the '
+               'held-out materials (in extrapolation: those in the test window). The gap uses the '
+               'mean nMAE of each group.')
+TABLE7_NOTE = ('ĉ_n = least-squares slope of the learned g(v) over v ∈ {v_range} m/s; b, c from '
+               'the fit a v + b v² + c v³; CV(g) = coefficient of variation of g(v)/v; c_n is never '
+               'an input nor a target. (The UDE of issue 4 is linear in v by construction, so b, '
+               'c ≈ 0 and CV(g) ≈ 0 are expected; the slope is what is learned.)')
+
+
+class CellCounts:
+    """The cells of a results.json: done, and missing from its grid."""
+
+    def __init__(self, results: dict):
+        cells = results.get('cells') or {}
+        self.ok = [c for c in cells.values() if c.get('status') == 'ok']
+        self.grid = results.get('grid_cells') or []
+        self.missing = [c for c in self.grid if (cells.get(c) or {}).get('status') != 'ok']
+
+    def provenance(self) -> str:
+        """'commit, code hash (n cells)' of the cells, sorted."""
+        keys = {(x.get('git_commit'), x.get('code_hash')) for x in self.ok}
+        counts = {k: sum(1 for x in self.ok if (x.get('git_commit'), x.get('code_hash')) == k)
+                  for k in keys}
+        return ', '.join(f'{c} ({n} cells)' for c, n in sorted(counts.items(),
+                                                                key=lambda kv: str(kv[0])))
+
+
+def run_log_text(runs) -> str:
+    return ''.join(f'; run {i + 1}: {r["ok"]} cells in {r["wall_s"] / 60:.1f} min on {r["workers"]} '
+                   f'worker(s) ({r["ok"] / max(r["wall_s"] / 60, 1e-9):.1f} cells/min)'
+                   for i, r in enumerate(runs or []))
+
+
+def title_lines(cfg: dict, counts: CellCounts) -> list:
     parts = ['# Contact-estimator study report', '']
     if cfg.get('label'):
         parts += [f'> **{cfg["label"]}**', '']
-    if missing:
-        parts += [f'> **Incomplete run: {len(ok)} of {len(grid_cells)} cells of its grid are in these '
-                  'results** (the tables show what was measured; `(n=k)` marks fewer seeds).', '']
-    parts += [
+    if counts.missing:
+        parts += [f'> **Incomplete run: {len(counts.ok)} of {len(counts.grid)} cells of its grid '
+                  'are in these results** (the tables show what was measured; `(n=k)` marks fewer '
+                  'seeds).', '']
+    return parts
+
+
+def summary_lines(results: dict, R: Results, counts: CellCounts) -> list:
+    cfg, grid = R.cfg, R.cfg.get('grid') or {}
+    missing = counts.missing
+    wall = sum(c.get('wall_s', 0) for c in counts.ok)
+    vers = results.get('versions') or {}
+    return [
         f'- Study config hash `{results.get("config_hash")}`'
         + (' — **quick preset (smoke run, not for conclusions)**' if cfg.get('quick') else ''),
         f'- Grid: densities {grid.get("densities")}, noise σ {grid.get("noise")}, scopes '
@@ -200,86 +242,60 @@ def build_report(results: dict, figures: Sequence = ()) -> str:
         '- Spread: ± is the sample std over the seeds of a cell.',
         f'- Seeds in these results: {R.seeds} (every number is mean ± std over seeds, sample std; '
         '`(n=k)` marks a cell with fewer seeds)',
-        f'- Cells: {len(ok)} done, {len(missing)} of this grid missing or failed'
+        f'- Cells: {len(counts.ok)} done, {len(missing)} of this grid missing or failed'
         + (f' ({", ".join(missing[:10])}{"…" if len(missing) > 10 else ""})' if missing else '')
-        + f'; summed cell wall time {wall / 60:.1f} min'
-        + (''.join(f'; run {i + 1}: {r["ok"]} cells in {r["wall_s"] / 60:.1f} min on {r["workers"]} '
-                   f'worker(s) ({r["ok"] / max(r["wall_s"] / 60, 1e-9):.1f} cells/min)'
-                   for i, r in enumerate(results.get('runs') or []))),
-        '- Cells trained at (git commit, models-code hash): '
-        + ', '.join(f'{c} ({n} cells)' for c, n in sorted(
-            {c: sum(1 for x in ok if (x.get('git_commit'), x.get('code_hash')) == c)
-             for c in {(x.get('git_commit'), x.get('code_hash')) for x in ok}}.items(),
-            key=lambda kv: str(kv[0]))),
+        + f'; summed cell wall time {wall / 60:.1f} min' + run_log_text(results.get('runs')),
+        '- Cells trained at (git commit, models-code hash): ' + counts.provenance(),
         f'- Training preset: {(cfg.get("training") or {}).get("preset")}; versions: '
         + ', '.join(f'{k} {v}' for k, v in vers.items()),
-        '- Metrics: MAE against the noise-free ground truth on the test split (training materials; '
-        'in extrapolation the window t > split time); RMS residual = unscaled RMS over R1, R2, R3 of '
-        'the predictions at the test timestamps (central differences, Δt = '
-        f'{(cfg.get("evaluation") or {}).get("residual_dt", 0.01)} s, true c_n); violations = share '
-        'of test samples with |F_t| > μ|F_n| + 0.01 N; nMAE = MAE / std of the material\'s '
-        'ground-truth δ (scale-free, to compare materials); the paper column gives the published '
-        f'value where the issues state it, else "{NA}".',
-        '',
-        '## Verdict',
-        '',
-        verdict_section(R),
-        '',
-        '### Fit diagnostics',
-        '',
-        diagnostics(R),
-        '',
-        f'## {TABLE_TITLES["table1"]}',
-        '',
-        table1(R),
-        '',
-        f'## {TABLE_TITLES["table1b"]}',
-        '',
-        table1b(R),
-        '',
-        f'## {TABLE_TITLES["table2"]}',
-        '',
-        'Violation rates on the test split; "ground truth (floor)" applies the same rule to the '
-        'exact forces at those samples. Reduction and cost are computed per seed.',
-        '',
-        table2(R),
-        '',
-        f'## {TABLE_TITLES["table3"]}',
-        '',
-        'Regular = training materials on the test split; zero-shot = every sample of the held-out '
-        'materials (in extrapolation: those in the test window). The gap uses the mean nMAE of '
-        'each group.',
-        '',
-        table3(R),
-        '',
-        f'## {TABLE_TITLES["table6"]}',
-        '',
-        table6(R),
-        '',
-        f'## {TABLE_TITLES["table7"]}',
-        '',
-        'ĉ_n = least-squares slope of the learned g(v) over v ∈ '
-        f'{(cfg.get("ude") or {}).get("v_range", [-0.3, 0.3])} m/s; b, c from the fit '
-        'a v + b v² + c v³; CV(g) = coefficient of variation of g(v)/v; c_n is never an input nor '
-        'a target. (The UDE of issue 4 is linear in v by construction, so b, c ≈ 0 and '
-        'CV(g) ≈ 0 are expected; the slope is what is learned.)',
-        '',
-        table7(R),
-        '',
-        f'## {TABLE_TITLES["weights"]}',
-        '',
-        table_weights(R),
+        METRICS_NOTE.format(dt=(cfg.get('evaluation') or {}).get('residual_dt', 0.01), na=NA),
         '',
     ]
-    if figures:
-        parts += ['## Figures', '']
-        for fig in figures:
-            fig = Path(fig)
-            parts += [f'![{fig.stem}]({fig.name})', '']
+
+
+def verdict_lines(R: Results) -> list:
+    return ['## Verdict', '', verdict_section(R), '', '### Fit diagnostics', '', diagnostics(R), '']
+
+
+def table_lines(R: Results) -> list:
+    """Every table, each under its title (and note)."""
+    v_range = (R.cfg.get('ude') or {}).get('v_range', [-0.3, 0.3])
+    sections = [('table1', None, table1), ('table1b', None, table1b),
+                ('table2', TABLE2_NOTE, table2), ('table3', TABLE3_NOTE, table3),
+                ('table6', None, table6), ('table7', TABLE7_NOTE.format(v_range=v_range), table7),
+                ('weights', None, table_weights)]
+    parts = []
+    for key, note, table in sections:
+        parts += [f'## {TABLE_TITLES[key]}', '']
+        if note:
+            parts += [note, '']
+        parts += [table(R), '']
+    return parts
+
+
+def figure_lines(figures: Sequence) -> list:
+    if not figures:
+        return []
+    parts = ['## Figures', '']
+    for fig in figures:
+        fig = Path(fig)
+        parts += [f'![{fig.stem}]({fig.name})', '']
+    return parts
+
+
+def failure_lines(results: dict) -> list:
     failures = results.get('failures') or {}
-    if failures:
-        parts += ['## Failed cells', '', md_table(['cell', 'error'],
-                                                  [[k, v] for k, v in sorted(failures.items())]), '']
+    if not failures:
+        return []
+    return ['## Failed cells', '', md_table(['cell', 'error'],
+                                            [[k, v] for k, v in sorted(failures.items())]), '']
+
+
+def build_report(results: dict, figures: Sequence = ()) -> str:
+    R = Results(results)
+    counts = CellCounts(results)
+    parts = (title_lines(R.cfg, counts) + summary_lines(results, R, counts) + verdict_lines(R)
+             + table_lines(R) + figure_lines(figures) + failure_lines(results))
     return '\n'.join(parts)
 
 
