@@ -52,7 +52,8 @@ help:
 	@echo 'make venv          create/update .venv only (idempotent; PYTHON=python3.11|python3.12, TORCH_INDEX=)'
 	@echo 'make rosdep-check  resolve every package.xml key with rosdep (jazzy, ubuntu:noble), offline'
 	@echo 'make bench         run all benchmarks (BENCH_ARGS=--quick for a smoke run)'
-	@echo 'make study         run the comparison study (STUDY_ARGS=... passed through)'
+	@echo 'make study         run the comparison study on an embedded Ray instance (STUDY_ARGS=...'
+	@echo '                   passed through, e.g. --quick, --workers N, --address auto: a Ray cluster)'
 	@echo 'make clean         remove build/install/log folders and caches (keeps .venv and reports/)'
 	@echo 'make distclean     clean, and remove .venv, reports/ and out/ too'
 
@@ -90,6 +91,7 @@ demo: venv
 bench: venv
 	$(CLI) bench $(BENCH_ARGS)
 
+# The study starts its own Ray instance on 127.0.0.1 (or joins STUDY_ARGS='--address auto|HOST:PORT').
 study: venv
 	$(CLI) study $(STUDY_ARGS)
 

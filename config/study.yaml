@@ -1,6 +1,6 @@
 # The factorial study of issue 5 (variants of this file: config/study.quick.yaml, the `--quick`
 # smoke run; config/study.physics_weight10.yaml, a sensitivity study): `contact-estimator study [--config config/study.yaml] [--quick]
-# [--workers N] --out reports/<name>/`.
+# [--workers N] [--address auto|HOST:PORT] --out reports/<name>/`.
 #
 # A *cell* is one trained model: (density, noise, scope, method, collocation, seed). Every cell builds
 # its dataset with dataset.build_dataset(ground_truth, density, noise, scope, seed) from one synthetic
@@ -44,7 +44,8 @@ figures:
   seed: 0
   dpi: 120
 
-workers: 2                 # parallel worker processes (spawn), 1 torch thread each
+workers: 2                 # cells at once on this machine (embedded Ray CPUs / local processes), 1 torch thread each
+gpu_share: 0.5             # with --device cuda: the share of a GPU each cell asks Ray for
 label: null                # a line shown at the top of report.md (variants set it)
 dataset_config: null       # a variant/overrides file of config/dataset.yaml (null: the default)
 materials_config: materials  # the material table (a name under config/ or a path)

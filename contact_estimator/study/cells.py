@@ -55,28 +55,38 @@ def versions() -> dict:
     return out
 
 
-# The layers whose code determines a cell's numbers (hashed per cell, see code_hash).
-NUMERIC_LAYERS = ('contact_estimator.physics', 'contact_estimator.data', 'contact_estimator.models',
-                  'contact_estimator.training', 'contact_estimator.observer',
-                  'contact_estimator.study.evaluate', 'contact_estimator.study.metrics')
+# The code that determines a cell's numbers: these packages (every module in them) and modules
+# (hashed per cell, see code_hash; the head and every worker must agree on it).
+NUMERIC_CODE = ('contact_estimator.config', 'contact_estimator.physics', 'contact_estimator.data',
+                'contact_estimator.models', 'contact_estimator.training',
+                'contact_estimator.observer', 'contact_estimator.study.cell_task',
+                'contact_estimator.study.evaluate', 'contact_estimator.study.metrics')
+
+
+def numeric_sources() -> List[Path]:
+    """The source files of NUMERIC_CODE, found from the imported packages (not a hand list, and
+    not what happens to be in sys.modules: the same on the head and on every worker)."""
+    import importlib
+    files = []
+    for name in NUMERIC_CODE:
+        module = importlib.import_module(name)
+        if hasattr(module, '__path__'):
+            for folder in module.__path__:
+                files += sorted(Path(folder).rglob('*.py'))
+        else:
+            files.append(Path(module.__file__))
+    return files
 
 
 def code_hash() -> str:
-    """Short hash of the source of every loaded module of the numeric layers (recorded per cell):
-    the modules a cell imports to train and evaluate, taken from sys.modules, not a hand list."""
+    """Short hash of the numeric code (relative path and bytes of every file of numeric_sources),
+    recorded per cell."""
     import hashlib
-    import importlib
-    import sys
-    importlib.import_module('contact_estimator.training.trainer')
-    importlib.import_module('contact_estimator.study.evaluate')
+    root = Path(__file__).resolve().parent.parent
     h = hashlib.sha256()
-    names = sorted(n for n in sys.modules
-                   if any(n == p or n.startswith(p + '.') for p in NUMERIC_LAYERS))
-    for name in names:
-        path = getattr(sys.modules[name], '__file__', None)
-        if path:
-            h.update(name.encode())
-            h.update(Path(path).read_bytes())
+    for path in numeric_sources():
+        h.update(path.resolve().relative_to(root).as_posix().encode())
+        h.update(path.read_bytes())
     return h.hexdigest()[:12]
 
 

@@ -4,6 +4,7 @@ import sys
 from pathlib import Path
 from typing import List, Optional
 
+from contact_estimator.study.cell_task import DEVICES
 from contact_estimator.study.cells import expand_cells, load_study_config, study_hash
 from contact_estimator.study.results import load_results
 from contact_estimator.study.runner import run_study
@@ -20,7 +21,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--quick', action='store_true',
                    help="apply the config's `quick` preset (tiny grid, few epochs, 1 seed)")
     p.add_argument('--workers', type=int, default=None,
-                   help='parallel worker processes (default: `workers` of the config, 2)')
+                   help='cells at once: CPUs of the embedded Ray instance (default: `workers` of '
+                        'the config, 2)')
+    p.add_argument('--address', default=None, metavar='auto|HOST:PORT',
+                   help='run the cells on this existing Ray cluster (`ray start --head`; auto: '
+                        'the one started on this machine) instead of an embedded instance')
+    p.add_argument('--device', choices=DEVICES, default='cpu',
+                   help='where the cells train (cuda: each cell asks Ray for --gpu-share of a GPU)')
+    p.add_argument('--gpu-share', type=float, default=None, metavar='FRACTION',
+                   help='share of a GPU per cell with --device cuda (default: `gpu_share` of the '
+                        'config)')
     p.add_argument('--out', default='reports/study',
                    help='report folder, e.g. reports/<name>/ (default %(default)s)')
     p.add_argument('--list-cells', action='store_true',
@@ -60,51 +70,61 @@ def main(argv: Optional[List[str]] = None) -> int:
         signal.signal(signal.SIGTERM, previous)
 
 
+def configure(args) -> dict:
+    """The study config of the command line: the config file, then the overriding options."""
+    cfg = load_study_config(args.config, quick=args.quick)
+    if args.seeds is not None:
+        cfg['grid']['seeds'] = list(args.seeds)
+    if args.collocation is not None:
+        cfg['grid']['collocation'] = list(args.collocation)
+        if cfg.get('ude'):
+            cfg['ude']['collocation'] = list(args.collocation)
+    if args.training_preset is not None:
+        cfg.setdefault('training', {})['preset'] = args.training_preset
+    if args.label:
+        cfg['label'] = args.label
+    return cfg
+
+
+def list_cells(cfg: dict, out_dir: Path) -> int:
+    existing = load_results(out_dir / 'results.json') or {}
+    same = existing.get('config_hash') == study_hash(cfg)[0]
+    done = {k for k, v in (existing.get('cells') or {}).items()
+            if same and v.get('status') == 'ok'}
+    cells = expand_cells(cfg)
+    for c in cells:
+        print(f"{c['id']}{'  (done)' if c['id'] in done else ''}")
+    print(f'{len(cells)} cells, {len(done & {c["id"] for c in cells})} done in {out_dir}')
+    return 0
+
+
+def report_only(out_dir: Path, label: Optional[str], figures: bool) -> int:
+    results = load_results(out_dir / 'results.json')
+    if results is None:
+        print(f'study: no results.json in {out_dir}', file=sys.stderr)
+        return 2
+    if label:
+        results.setdefault('config', {})['label'] = label
+    from contact_estimator.study.runner import write_report_files
+    print(f'study: wrote {write_report_files(results, out_dir, figures)}')
+    return 0
+
+
 def _main(args) -> int:
     try:
-        cfg = load_study_config(args.config, quick=args.quick)
-        if args.seeds is not None:
-            cfg['grid']['seeds'] = list(args.seeds)
-        if args.collocation is not None:
-            cfg['grid']['collocation'] = list(args.collocation)
-            if cfg.get('ude'):
-                cfg['ude']['collocation'] = list(args.collocation)
-        if args.training_preset is not None:
-            cfg.setdefault('training', {})['preset'] = args.training_preset
-        if args.label:
-            cfg['label'] = args.label
+        cfg = configure(args)
         out_dir = Path(args.out)
         if args.list_cells:
-            existing = load_results(out_dir / 'results.json') or {}
-            same = existing.get('config_hash') == study_hash(cfg)[0]
-            done = {k for k, v in (existing.get('cells') or {}).items()
-                    if same and v.get('status') == 'ok'}
-            cells = expand_cells(cfg)
-            for c in cells:
-                print(f"{c['id']}{'  (done)' if c['id'] in done else ''}")
-            print(f'{len(cells)} cells, {len(done & {c["id"] for c in cells})} done in {out_dir}')
-            return 0
+            return list_cells(cfg, out_dir)
         if args.report_only:
-            results = load_results(out_dir / 'results.json')
-            if results is None:
-                print(f'study: no results.json in {out_dir}', file=sys.stderr)
-                return 2
-            if args.label:
-                results.setdefault('config', {})['label'] = args.label
-            from contact_estimator.study.report import write_report
-            figs = []
-            if not args.no_figures:
-                from contact_estimator.study.figures import make_figures
-                figs = make_figures(results, out_dir)
-            print(f'study: wrote {write_report(results, out_dir, figures=figs)}')
-            return 0
+            return report_only(out_dir, args.label, not args.no_figures)
         summary = run_study(cfg, out_dir, workers=args.workers, progress=not args.no_progress,
-                            figures=not args.no_figures)
-    except (ValueError, FileNotFoundError, KeyError) as exc:
+                            figures=not args.no_figures, address=args.address, device=args.device, gpu_share=args.gpu_share)
+    except (ValueError, FileNotFoundError, KeyError, ConnectionError) as exc:
         print(f'study: error: {exc}', file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print('study: interrupted; finished cells are in results.json (rerun to resume)',
               file=sys.stderr)
         return 130
-    return 1 if summary['failed'] else 0
+    return 1 if summary.failed else 0

@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import time
 from collections import defaultdict
 from pathlib import Path
 from typing import Dict, List, Optional
@@ -41,13 +42,76 @@ def _clean(value):
     return None if value is None or not math.isfinite(value) else value
 
 
-def records_of(result: dict, chash: str) -> List[dict]:
-    cell = result['cell']
+def records_of(outcome, chash: str) -> List[dict]:
+    """results.json records of a cell outcome (study.cell_task.CellOutcome)."""
+    cell = outcome.cell
     base = {'cell': cell['id'], 'config_hash': chash, 'kind': cell['kind'],
             'density': cell['density'], 'noise': cell['noise'], 'scope': cell['scope'],
             'method': cell['method'], 'collocation': cell['collocation'], 'seed': cell['seed']}
     return [dict(base, material=mat, metric=metric, value=_clean(value))
-            for metric, value, mat in result['records']]
+            for metric, value, mat in outcome.records]
+
+
+def write_bytes(path: Path, data: bytes) -> None:
+    tmp = path.with_name(path.name + '.tmp')
+    tmp.write_bytes(data)
+    os.replace(tmp, path)
+
+
+class CellStore:
+    """Writes each finished cell where the head keeps the study: its records and entry into
+    results.json (rewritten at once: an interrupted study keeps every finished cell), its figure
+    arrays to cells/<id>.npz and its trained model to cells/<id>.pt. A cell computed by a worker
+    with other code or versions than the head (`head` identity) is refused as failed."""
+
+    def __init__(self, out_dir: Path, results: dict, chash: str, head: dict, log=print):
+        self.out_dir, self.results, self.chash, self.head, self.log = out_dir, results, chash, head, log
+        self.path = out_dir / 'results.json'
+        self.commit = (results.get('versions') or {}).get('git_commit')
+        self.n_ok = self.n_failed = 0
+
+    def record(self, outcome) -> None:
+        from contact_estimator.study.cell_task import failed_outcome, identity_mismatch
+        if outcome.ok:
+            mismatch = identity_mismatch(outcome.where, self.head)
+            if mismatch:
+                outcome = failed_outcome(outcome.cell, mismatch, outcome.wall_s, '', outcome.where)
+        cid = outcome.cell_id
+        self.results['records'] = [r for r in self.results['records'] if r['cell'] != cid]
+        if outcome.ok:
+            self._store_ok(outcome)
+        else:
+            self._store_failed(outcome)
+        write_results(self.path, self.results)
+
+    def _worker(self, outcome) -> dict:
+        return {k: outcome.where.get(k) for k in ('host', 'node_id', 'pid')}
+
+    def _store_ok(self, outcome) -> None:
+        cid = outcome.cell_id
+        self.n_ok += 1
+        self.results['records'].extend(records_of(outcome, self.chash))
+        cells_dir = self.out_dir / 'cells'
+        if outcome.arrays:
+            np.savez_compressed(cells_dir / f'{cid}.npz', **outcome.arrays)
+        entry = {'status': 'ok', 'wall_s': round(outcome.wall_s, 3),
+                 'finished': time.strftime('%Y-%m-%dT%H:%M:%S'), 'git_commit': self.commit,
+                 'code_hash': outcome.where.get('code_hash'),
+                 'cell': {k: v for k, v in outcome.cell.items() if k != 'id'}, **outcome.info,
+                 'worker': self._worker(outcome)}
+        if outcome.checkpoint is not None:
+            write_bytes(cells_dir / f'{cid}.pt', outcome.checkpoint)
+            entry['checkpoint'] = f'cells/{cid}.pt'
+        self.results['cells'][cid] = entry
+        self.results['failures'].pop(cid, None)
+
+    def _store_failed(self, outcome) -> None:
+        cid = outcome.cell_id
+        self.n_failed += 1
+        self.results['failures'][cid] = outcome.error
+        self.results['cells'][cid] = {'status': 'failed', 'wall_s': round(outcome.wall_s, 3),
+                                      'error': outcome.error, 'worker': self._worker(outcome)}
+        self.log(f'study: cell {cid} FAILED: {outcome.error}\n{outcome.traceback}')
 
 
 # ----------------------------------------------------------------------------- aggregation

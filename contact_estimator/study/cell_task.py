@@ -1,0 +1,145 @@
+"""One cell of the study, wherever it runs (a Ray worker on any node, a local process, in-process).
+
+A cell depends only on its arguments: the cell dict and a `CellPayload` (the study config, the
+noise-free ground truth, the resolved dataset and training configs), never on the worker's working
+directory or on files only the head has. What it produces comes back in a `CellOutcome`: metric
+records, figure arrays and the trained model's checkpoint (bytes); the head writes the files.
+"""
+import io
+import os
+import platform
+import socket
+import time
+import traceback
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Any, Dict, List, Optional, Tuple
+
+DEVICES = ('cpu', 'cuda')
+
+
+@dataclass(frozen=True)
+class CellPayload:
+    """What every cell of one study shares (sent once per study, e.g. as one Ray object)."""
+    cfg: dict                 # the study config
+    data: Any                 # data.series.ContactData: the noise-free ground truth
+    dataset_cfg: dict
+    training_cfg: dict        # resolved training config
+    config_hash: str          # the study's config hash (recorded in the checkpoints)
+    device: str = 'cpu'
+
+
+@dataclass
+class CellOutcome:
+    """The result of one cell: `ok` with records, arrays, checkpoint and info, or failed with the
+    error. `where` says which worker ran it (host, pid, code hash, versions; node_id on Ray)."""
+    cell: dict
+    status: str
+    wall_s: float
+    records: List[Tuple[str, float, Optional[str]]] = field(default_factory=list)
+    arrays: Dict[str, Any] = field(default_factory=dict)
+    info: Dict[str, Any] = field(default_factory=dict)
+    checkpoint: Optional[bytes] = None
+    error: Optional[str] = None
+    traceback: str = ''
+    where: Dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == 'ok'
+
+    @property
+    def cell_id(self) -> str:
+        return self.cell['id']
+
+
+def failed_outcome(cell: dict, error: str, wall_s: float = 0.0, tb: str = '',
+                   where: Optional[dict] = None) -> CellOutcome:
+    return CellOutcome(cell=cell, status='failed', wall_s=wall_s, error=error, traceback=tb,
+                       where=dict(where or {}))
+
+
+@lru_cache(maxsize=1)
+def _code_identity() -> Tuple[Tuple[str, str], ...]:
+    import numpy as np
+    import torch
+
+    from contact_estimator import __version__
+    from contact_estimator.study.cells import code_hash
+    return (('code_hash', code_hash()), ('contact_estimator', __version__),
+            ('torch', torch.__version__), ('numpy', np.__version__),
+            ('python', platform.python_version()))
+
+
+def worker_identity() -> Dict[str, Any]:
+    """Who computes: host, pid, and what decides the numbers (code hash and versions)."""
+    return dict(_code_identity(), host=socket.gethostname(), pid=os.getpid())
+
+
+IDENTITY_KEYS = ('code_hash', 'contact_estimator', 'torch', 'numpy')
+
+
+def identity_mismatch(where: dict, head: dict) -> Optional[str]:
+    """Why a worker's numbers would not be the head's (None: same code and versions)."""
+    diffs = [f'{k} {where.get(k)!r} (head {head.get(k)!r})' for k in IDENTITY_KEYS
+             if where.get(k) != head.get(k)]
+    if not diffs:
+        return None
+    return (f'worker {where.get("host")} (pid {where.get("pid")}) runs other code than the head: '
+            + ', '.join(diffs) + '; install the same contact_estimator and torch on every node')
+
+
+def train_kwargs(device: str) -> dict:
+    """The device keywords of train_model; a clear error for a device it cannot train on."""
+    if device not in DEVICES:
+        raise ValueError(f'device must be one of {DEVICES}, got {device!r}')
+    if device != 'cpu':
+        # TODO(#12): pass device= to train_model once the training layer accepts it.
+        raise ValueError(f'--device {device}: this version of train_model trains on the CPU only')
+    return {}
+
+
+def run_cell(cell: dict, payload: CellPayload) -> CellOutcome:
+    """Train + evaluate one cell; never raises (a failed cell is an outcome, the study goes on)."""
+    import torch
+    t0 = time.perf_counter()
+    where = worker_identity()
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)       # one core per cell (results depend on the thread count)
+    try:
+        return _train_and_evaluate(cell, payload, t0, where)
+    except Exception as exc:  # noqa: BLE001 - reported with its traceback in results.json
+        return failed_outcome(cell, f'{type(exc).__name__}: {exc}', time.perf_counter() - t0,
+                              traceback.format_exc(), where)
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict) -> CellOutcome:
+    import torch
+
+    from contact_estimator.data.protocol import build_dataset
+    from contact_estimator.physics.lugre import PhysicsConfig
+    from contact_estimator.study.evaluate import evaluate_model
+    from contact_estimator.training.trainer import train_model
+    train_kw = train_kwargs(payload.device)
+    ds = build_dataset(payload.data, cell['density'], cell['noise'], cell['scope'], cell['seed'],
+                       dataset_cfg=payload.dataset_cfg)
+    coll = cell['collocation'] if cell['collocation'] != 'none' else 'paper'
+    t_train = time.perf_counter()
+    model = train_model(ds, cell['method'], payload.training_cfg, seed=cell['seed'],
+                        collocation=coll, progress=False, **train_kw)
+    train_s = time.perf_counter() - t_train
+    phys = PhysicsConfig.from_config(payload.dataset_cfg)
+    recs, arrays = evaluate_model(model, ds, payload.data, phys, cell, payload.cfg)
+    recs.append(('train_wall_s', train_s, None))
+    h = model.history
+    info = {'n_train': ds.condition['n_train'], 'n_test': ds.condition['n_test'],
+            'n_zero_shot': ds.condition['n_zero_shot'], 'torch_threads': torch.get_num_threads(),
+            'train_s': round(train_s, 3),
+            'stage_s': h['stage_seconds'], 'net_evaluations': h['net_evaluations']}
+    buf = io.BytesIO()
+    torch.save(model.to_checkpoint({'study_config_hash': payload.config_hash, 'cell': cell['id']}),
+               buf)
+    return CellOutcome(cell=cell, status='ok', wall_s=time.perf_counter() - t0, records=recs,
+                       arrays=arrays, info=info, checkpoint=buf.getvalue(), where=where)

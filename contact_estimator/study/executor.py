@@ -1,0 +1,106 @@
+"""Where the study's cells run: `RayExecutor`, each cell a Ray task.
+
+It streams a `CellOutcome` per cell as it finishes, in completion order; leaving the stream early
+(an error, SIGINT, SIGTERM: KeyboardInterrupt) cancels the cells still outstanding, and what has
+finished has already been handed to the caller (the runner writes it to results.json).
+
+An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
+`slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
+benchmark's baseline (bench.study.SpawnPoolExecutor, the process pool the study used before Ray:
+measured no faster on the `--quick` study, so the study itself has no other executor).
+"""
+from typing import Iterable, Iterator, List, Optional
+
+from contact_estimator.study.cell_task import CellOutcome, CellPayload, failed_outcome, run_cell
+from contact_estimator.study.ray_session import ClusterInfo, import_ray, ray_session
+
+POLL_S = 1.0           # ray.wait timeout: signal handlers run at least this often
+CANCEL_WAIT_S = 10.0   # bounded wait for cancelled tasks to stop
+MAX_RETRIES = 3        # Ray reruns a cell whose worker or node died (not an exception in it)
+
+
+# ----------------------------------------------------------------------------- Ray
+def ray_cell(cell: dict, payload: CellPayload) -> CellOutcome:
+    """The Ray task of one cell: run_cell, tagged with the node that ran it."""
+    import ray
+    outcome = run_cell(cell, payload)
+    outcome.where['node_id'] = ray.get_runtime_context().get_node_id()
+    return outcome
+
+
+class RayExecutor:
+    """Each cell a Ray task (1 CPU, or 1 CPU and `gpu_share` of a GPU with device cuda) on an
+    embedded instance (address None, `workers` CPUs) or on the cluster at `address`."""
+    name = 'ray'
+
+    def __init__(self, address: Optional[str] = None, workers: int = 2, device: str = 'cpu',
+                 gpu_share: float = 0.5, max_retries: int = MAX_RETRIES):
+        self.address, self.workers, self.device = address, int(workers), device
+        self.gpu_share = float(gpu_share) if device == 'cuda' else 0.0
+        self.max_retries = int(max_retries)
+        self.info: Optional[ClusterInfo] = None
+        self._session = None
+
+    def __enter__(self) -> 'RayExecutor':
+        self._session = ray_session(self.address, self.workers,
+                                    gpus=None if self.device == 'cuda' else 0)
+        self.info = self._session.__enter__()
+        if self.device == 'cuda' and not self.info.gpus:
+            self.__exit__(None, None, None)
+            raise ValueError('--device cuda: the Ray instance has no GPU')
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._session is not None:
+            session, self._session = self._session, None
+            session.__exit__(*exc)
+
+    @property
+    def slots(self) -> int:
+        """Cells that run at once."""
+        return max(1, int(self.info.cpus)) if self.info else self.workers
+
+    def describe(self) -> str:
+        return self.info.describe() if self.info else 'ray'
+
+    def map(self, payload: CellPayload, cells: Iterable[dict]) -> Iterator[CellOutcome]:
+        ray = import_ray(loopback=self.address is None)
+        task = ray.remote(ray_cell).options(num_cpus=1, num_gpus=self.gpu_share,
+                                            max_retries=self.max_retries)
+        ref = ray.put(payload)          # the ground truth travels once, as an object
+        pending = {task.remote(cell, ref): cell for cell in cells}
+        try:
+            while pending:
+                ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
+                for done in ready:
+                    yield self._outcome(ray, done, pending.pop(done))
+        except BaseException:
+            self.cancel(ray, list(pending))
+            raise
+
+    @staticmethod
+    def _outcome(ray, ref, cell: dict) -> CellOutcome:
+        try:
+            return ray.get(ref, timeout=60)
+        except (ray.exceptions.RayError, TimeoutError) as exc:   # retries exhausted, node lost
+            return failed_outcome(cell, f'{type(exc).__name__}: {str(exc).splitlines()[0]}')
+
+    @staticmethod
+    def cancel(ray, refs: List) -> None:
+        """Cancel the outstanding cells (force: stop the ones running); bounded wait."""
+        for ref in refs:
+            try:
+                ray.cancel(ref, force=True)
+            except Exception:  # noqa: BLE001 - finished or lost meanwhile: nothing to cancel
+                pass
+        if refs:
+            ray.wait(refs, num_returns=len(refs), timeout=CANCEL_WAIT_S)
+
+
+def make_executor(workers: int = 2, address: Optional[str] = None, device: str = 'cpu',
+                  gpu_share: float = 0.5) -> RayExecutor:
+    if workers < 1:
+        raise ValueError(f'--workers must be >= 1, got {workers}')
+    if device == 'cuda' and not 0 < gpu_share <= 1:
+        raise ValueError(f'--gpu-share must be in (0, 1], got {gpu_share}')
+    return RayExecutor(address, workers, device, gpu_share)
