@@ -58,3 +58,13 @@ def tiny_model(tmp_path_factory):
     path = tmp_path_factory.mktemp('model') / 'tiny.pt'
     model.save(path, {'note': 'node tests tiny model'})
     return path
+
+
+@pytest.fixture(scope='session')
+def quick_study(tmp_path_factory):
+    """The `--quick` study, trained for real on an embedded Ray instance (2 CPUs): its folder."""
+    from contact_estimator import study
+    from study_support import QUICK_ARGS
+    out = tmp_path_factory.mktemp('study') / 'quick'
+    assert study.main(QUICK_ARGS + ['--out', str(out)]) == 0
+    return out

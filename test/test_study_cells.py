@@ -1,0 +1,72 @@
+"""The study grid: its config, config hash, cells and the code hash the workers must share."""
+import yaml
+
+from contact_estimator import study
+from contact_estimator.config import config_hash, load_config, load_yaml
+from contact_estimator.physics.materials import load_materials
+from contact_estimator.study.cells import code_hash, numeric_sources
+
+
+def test_config_hash_ignores_the_grid_but_not_training():
+    cfg = study.load_study_config(quick=True)
+    mats = load_materials()
+    dcfg = load_config('dataset')
+    tcfg = study.resolve_training_config(cfg['training'])
+    h0 = config_hash(study.hash_basis(cfg, tcfg, dcfg, mats))
+    bigger = dict(cfg, grid=dict(cfg['grid'], seeds=[0, 1, 2]))
+    assert config_hash(study.hash_basis(bigger, tcfg, dcfg, mats)) == h0
+    assert len(study.expand_cells(bigger)) == 3 * len(study.expand_cells(cfg))
+    tcfg2 = study.resolve_training_config({'preset': 'quick',
+                                           'overrides': {'runtime': {'threads': 2}}})
+    assert config_hash(study.hash_basis(cfg, tcfg2, dcfg, mats)) != h0
+
+
+def test_cells_run_seed_by_seed_with_the_ude_first_and_unique_ids():
+    cfg = study.load_study_config()
+    cells = study.expand_cells(cfg)
+    ids = [c['id'] for c in cells]
+    assert len(ids) == len(set(ids)) == 126
+    seeds = [c['seed'] for c in cells]
+    assert seeds == sorted(seeds)                      # an interrupted run holds whole seeds
+    first = [c for c in cells if c['seed'] == 0]
+    assert [c['method'] for c in first[:2]] == ['ude', 'ude']
+    assert all(c['collocation'] == 'none' for c in cells if c['method'] == 'data')
+    assert study.cell_id(cells[0]) == cells[0]['id'] == 'dense_n0.01_interp_ude_paper_s0'
+
+
+def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
+    cfg = load_yaml('study')
+    cfg['grid']['methods'] = ['data', 'transformer']
+    path = tmp_path / 'bad.yaml'
+    path.write_text(yaml.safe_dump(cfg))
+    assert study.main(['--config', str(path), '--out', str(tmp_path / 'o')]) == 2
+    assert 'transformer' in capsys.readouterr().err
+    assert study.main(['--report-only', '--out', str(tmp_path / 'nothing')]) == 2
+
+
+def test_list_cells_prints_the_grid(tmp_path, capsys):
+    assert study.main(['--quick', '--list-cells', '--out', str(tmp_path)]) == 0
+    out = capsys.readouterr().out.splitlines()
+    assert out[-1] == f'7 cells, 0 done in {tmp_path}'
+    assert out[0] == 'sparse_n0.01_interp_ude_paper_s0'
+
+
+def test_variant_study_extends_the_default_config():
+    cfg = study.load_study_config('study.physics_weight10')
+    base = study.load_study_config()
+    assert cfg['grid']['scopes'] == ['interp'] and cfg['grid']['methods'] == ['data', 'pinn']
+    assert cfg['training']['overrides']['loss']['physics']['weight'] == 10.0
+    assert cfg['evaluation'] == base['evaluation'] and cfg['verdict'] == base['verdict']
+    assert 'extends' not in cfg and cfg['quick'] is False
+    tcfg = study.resolve_training_config(cfg['training'])
+    assert tcfg['loss']['physics']['weight'] == 10.0
+    assert study.study_hash(cfg)[0] != study.study_hash(base)[0]
+    assert len(study.expand_cells(cfg)) == 2 * 2 * 2 * 3
+
+
+def test_code_hash_covers_the_numeric_code_and_nothing_else():
+    names = {p.name for p in numeric_sources()}
+    assert {'trainer.py', 'lugre.py', 'protocol.py', 'cell_task.py', 'evaluate.py',
+            'metrics.py', 'config.py'} <= names
+    assert not names & {'report.py', 'verdicts.py', 'runner.py', 'executor.py'}
+    assert code_hash() == code_hash() and len(code_hash()) == 12
