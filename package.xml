@@ -19,6 +19,7 @@
                          python3-pytorch-pip (an unpinned torch plus torchvision) are not used.
          mcap==1.6.0     the MCAP reader/writer (no rosdep key); it brings zstandard and lz4, which
                          the bag reader imports for compressed chunks.
+         ray==2.60.0     the study's executor (each trained model a Ray task; no rosdep key).
        mcap-ros2-support below resolves to pip as well (rosdep's own rule). -->
 
   <!-- run time: the nodes, the CLI, the demo and the study -->
