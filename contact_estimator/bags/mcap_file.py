@@ -1,64 +1,40 @@
-"""MCAP records of one file: header, summary, chunks, recovery of cut files (ROS-free).
+"""One MCAP file: its index (from the mcap library) and its messages (own in-chunk loop), ROS-free.
 
-The record layer under `bags.reader.BagReader`: `McapFile` indexes one MCAP file (schemas, channels,
-per-channel counts, chunk layout, metadata records) from its summary section, or, when the file has no
-usable summary (writer killed, file cut), by scanning every complete record.
+The record layer under `bags.reader.BagReader`. `McapFile(path)` indexes one file:
+
+- intact file: header, schemas, channels, statistics (per-channel counts, times), chunk indexes and
+  metadata records come from the mcap library (``make_reader(f).get_summary()``,
+  ``iter_metadata()``); chunks are read with ``mcap.records.Chunk.read`` at their index offsets;
+- file without a usable summary (writer killed, file cut): ``mcap.stream_reader.StreamReader``
+  (``emit_chunks=True``) yields every complete record until the cut; the partial tail is dropped
+  and `notes` say where it starts.
+
+What stays our own is the per-message hot path: decompressing a chunk (size and CRC checked) and the
+``struct`` loop over the message records inside it (`chunk_messages`). Through the library's record
+classes that loop is 3.4-3.9x slower (one BytesIO, five reads and a dataclass per message; measured
+on a 1 kHz x 1 h log: docs/bench/bench_bags_1h.json). A chunk that cannot be decompressed or fails
+its CRC is skipped with a note (`dropped_chunks`), the rest of the file is still read.
+``Chunk.read``, ``ReadDataStream`` and ``StreamReader`` are used as mcap 1.6 has them (pinned in
+requirements/runtime.txt).
 """
 import struct
 import zlib
-from dataclasses import dataclass
+from io import BytesIO
 from pathlib import Path
-from typing import Dict, List, NamedTuple, Optional, Tuple
+from typing import Dict, Iterator, List, NamedTuple, Optional, Tuple
+
+from mcap.data_stream import ReadDataStream
+from mcap.exceptions import McapError
+from mcap.reader import make_reader
+from mcap.records import Channel, Chunk, DataEnd, Footer, Header, Message, Metadata, Schema
+from mcap.stream_reader import StreamReader
 
 MAGIC = b'\x89MCAP0\r\n'
-
-
-OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
-
-
-OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
-
-
-OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
-
-
-OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
-
-
-OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
-
-
-OP_HEADER, OP_FOOTER, OP_SCHEMA, OP_CHANNEL, OP_MESSAGE, OP_CHUNK = 0x01, 0x02, 0x03, 0x04, 0x05, 0x06
-
-
-OP_CHUNK_INDEX, OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_DATA_END = 0x08, 0x0B, 0x0C, 0x0D, 0x0F
-
-
-OP_CHUNK_INDEX, OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_DATA_END = 0x08, 0x0B, 0x0C, 0x0D, 0x0F
-
-
-OP_CHUNK_INDEX, OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_DATA_END = 0x08, 0x0B, 0x0C, 0x0D, 0x0F
-
-
-OP_CHUNK_INDEX, OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_DATA_END = 0x08, 0x0B, 0x0C, 0x0D, 0x0F
-
-
-OP_CHUNK_INDEX, OP_STATISTICS, OP_METADATA, OP_METADATA_INDEX, OP_DATA_END = 0x08, 0x0B, 0x0C, 0x0D, 0x0F
-
-
-_REC = struct.Struct('<BQ')
-
-
-_MSG = struct.Struct('<HIQQ')
-
-
-_U16 = struct.Struct('<H')
-
-
-_U32 = struct.Struct('<I')
-
-
-_U64 = struct.Struct('<Q')
+_REC = struct.Struct('<BQ')           # opcode, record length
+_MSG = struct.Struct('<HIQQ')         # channel id, sequence, log time, publish time
+OP_SCHEMA, OP_CHANNEL, OP_MESSAGE = 0x03, 0x04, 0x05
+# what the mcap readers raise at a cut or on garbage (CRCValidationError is a ValueError)
+CUT_ERRORS = (McapError, struct.error, UnicodeDecodeError, ValueError, EOFError)
 
 
 class BagFormatError(ValueError):
@@ -73,349 +49,127 @@ class RawMessage(NamedTuple):
     publish_time_ns: int
 
 
-@dataclass
-class SchemaRecord:
-    id: int
-    name: str
-    encoding: str
-    data: bytes
+def chunk_bytes(chunk: Chunk) -> bytes:
+    """The decompressed records of `chunk`, size- and CRC-checked (BagFormatError otherwise)."""
+    try:
+        if chunk.compression == 'zstd':
+            import zstandard
+            data = zstandard.ZstdDecompressor().decompress(
+                chunk.data, max_output_size=chunk.uncompressed_size)
+        elif chunk.compression == 'lz4':
+            import lz4.frame
+            data = lz4.frame.decompress(chunk.data)
+        elif chunk.compression == '':
+            data = chunk.data
+        else:
+            raise BagFormatError(f'unsupported chunk compression {chunk.compression!r}')
+    except BagFormatError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - zstandard.ZstdError, lz4 errors: corrupt data
+        raise BagFormatError(f'{type(exc).__name__}: {exc}') from None
+    if len(data) != chunk.uncompressed_size:
+        raise BagFormatError(f'decompresses to {len(data)} bytes, expected '
+                             f'{chunk.uncompressed_size}')
+    if chunk.uncompressed_crc and zlib.crc32(data) != chunk.uncompressed_crc:
+        raise BagFormatError('fails its CRC check')
+    return data
 
 
-@dataclass
-class ChannelRecord:
-    id: int
-    schema_id: int
-    topic: str
-    message_encoding: str
-    metadata: Dict[str, str]
-
-
-# --- record field parsing ------------------------------------------------------------------------
-def _str(buf, off) -> Tuple[str, int]:
-    (n,) = _U32.unpack_from(buf, off)
-    off += 4
-    if off + n > len(buf):
-        raise BagFormatError('string runs past the end of its record')
-    return bytes(buf[off:off + n]).decode('utf-8'), off + n
-
-
-def _bytes(buf, off, width=_U32) -> Tuple[bytes, int]:
-    (n,) = width.unpack_from(buf, off)
-    off += width.size
-    if off + n > len(buf):
-        raise BagFormatError('byte array runs past the end of its record')
-    return bytes(buf[off:off + n]), off + n
-
-
-def _map(buf, off) -> Tuple[Dict[str, str], int]:
-    (n,) = _U32.unpack_from(buf, off)
-    off += 4
-    end = off + n
-    out = {}
-    while off < end:
-        key, off = _str(buf, off)
-        value, off = _str(buf, off)
-        out[key] = value
-    return out, end
-
-
-def _parse_schema(buf, off=0) -> SchemaRecord:
-    (sid,) = _U16.unpack_from(buf, off)
-    name, off = _str(buf, off + 2)
-    encoding, off = _str(buf, off)
-    data, off = _bytes(buf, off)
-    return SchemaRecord(sid, name, encoding, data)
-
-
-def _parse_channel(buf, off=0) -> ChannelRecord:
-    cid, sid = struct.unpack_from('<HH', buf, off)
-    topic, off = _str(buf, off + 4)
-    encoding, off = _str(buf, off)
-    meta, off = _map(buf, off)
-    return ChannelRecord(cid, sid, topic, encoding, meta)
-
-
-def _decompress(compression: str, data: bytes, size: int) -> bytes:
-    if compression == '':
-        return data
-    if compression == 'zstd':
-        import zstandard
-        return zstandard.ZstdDecompressor().decompress(data, max_output_size=size)
-    if compression == 'lz4':
-        import lz4.frame
-        return lz4.frame.decompress(data)
-    raise BagFormatError(f'unsupported chunk compression {compression!r}')
+def _record(cls, data: bytes, start: int, end: int):
+    return cls.read(ReadDataStream(BytesIO(data[start:end])))
 
 
 class McapFile:
-    """Index of one MCAP file: header, schemas, channels, counts, chunk layout, metadata."""
+    """Index of one MCAP file (see module docstring); `messages()` reads it."""
 
     def __init__(self, path: Path):
-        self.path = path
-        self.size = path.stat().st_size
+        self.path = Path(path)
+        self.size = self.path.stat().st_size
         self.profile = self.library = ''
-        self.schemas: Dict[int, SchemaRecord] = {}
-        self.channels: Dict[int, ChannelRecord] = {}
+        self.schemas: Dict[int, Schema] = {}
+        self.channels: Dict[int, Channel] = {}
         self.counts: Dict[int, int] = {}
         self.metadata: List[Tuple[str, Dict[str, str]]] = []
         self.chunk_ranges: List[Tuple[int, int]] = []   # (start, end) log times, file order
         self.t_min: Optional[int] = None
         self.t_max: Optional[int] = None
-        self.data_start = 0
-        self.data_end = self.size            # where the data section ends (summary or EOF)
         self.has_summary = False
         self.notes: List[str] = []
-        with open(path, 'rb') as f:
-            self._read_header(f)
-            if not self._read_summary(f):
-                self._scan(f)
+        self.dropped_chunks: Dict[int, str] = {}        # byte offset -> why
+        self.recovered_bytes = self.size                # bytes up to the end of the last record
+        self._chunk_offsets: List[int] = []
+        with open(self.path, 'rb') as fh:
+            self._read_header(fh)
+            if not self._read_summary(fh):
+                self._scan(fh)
 
-    # header / summary -----------------------------------------------------------------------
-    def _read_header(self, f) -> None:
-        magic = f.read(8)
-        if magic != MAGIC:
-            raise BagFormatError(f'{self.path}: not an MCAP file (bad magic {magic[:8]!r})')
-        head = f.read(9)
-        if len(head) < 9 or head[0] != OP_HEADER:
+    # --- index -------------------------------------------------------------------------------
+    def _read_header(self, fh) -> None:
+        try:
+            header = next(StreamReader(fh).records)
+        except (StopIteration, *CUT_ERRORS) as exc:
+            raise BagFormatError(f'{self.path}: not an MCAP file ({type(exc).__name__}: '
+                                 f'{exc})') from None
+        if not isinstance(header, Header):
             raise BagFormatError(f'{self.path}: MCAP file lacks its Header record')
-        (length,) = _U64.unpack_from(head, 1)
-        body = f.read(length)
-        if len(body) < length:
-            raise BagFormatError(f'{self.path}: MCAP Header record is truncated')
-        self.profile, off = _str(body, 0)
-        self.library, _ = _str(body, off)
-        self.data_start = 8 + 9 + length
+        self.profile, self.library = header.profile, header.library
 
-    def _read_summary(self, f) -> bool:
-        """Use the summary section when the file ends with a valid footer; False otherwise."""
-        if self.size < self.data_start + 37 + 8:
-            self.notes.append(f'{self.path.name}: no footer (file ends after '
-                              f'{self.size} bytes): recovered by scanning')
-            return False
-        f.seek(self.size - 37)
-        tail = f.read(37)
-        if tail[-8:] != MAGIC or tail[0] != OP_FOOTER:
+    def _read_summary(self, fh) -> bool:
+        """Index from the summary section; False (with a note) if the file has none usable."""
+        fh.seek(max(0, self.size - len(MAGIC)))
+        if fh.read(len(MAGIC)) != MAGIC:    # first: get_summary() on a cut file reads garbage
             self.notes.append(f'{self.path.name}: no valid footer (truncated or unfinished '
                               'file): recovered by scanning up to the last complete chunk')
             return False
-        summary_start, _summary_offset_start = struct.unpack_from('<QQ', tail, 9)
-        if summary_start == 0 or not self.data_start <= summary_start <= self.size - 37:
-            self.notes.append(f'{self.path.name}: footer without summary: scanned')
-            return False
-        f.seek(summary_start)
-        summary = f.read(self.size - 37 - summary_start)
-        stats = None
-        chunk_ranges, meta_offsets = [], []
+        fh.seek(0)                          # make_reader checks the magic at the position
+        reader = make_reader(fh)
         try:
-            off = 0
-            while off + 9 <= len(summary):
-                op, length = _REC.unpack_from(summary, off)
-                start, end = off + 9, off + 9 + length
-                if end > len(summary):
-                    raise BagFormatError('summary record runs past the summary section')
-                if op == OP_SCHEMA:
-                    s = _parse_schema(summary, start)
-                    self.schemas[s.id] = s
-                elif op == OP_CHANNEL:
-                    c = _parse_channel(summary, start)
-                    self.channels[c.id] = c
-                elif op == OP_STATISTICS:
-                    stats = summary[start:end]
-                elif op == OP_CHUNK_INDEX:
-                    t0, t1 = struct.unpack_from('<QQ', summary, start)
-                    chunk_ranges.append((t0, t1))
-                elif op == OP_METADATA_INDEX:
-                    moff, mlen = struct.unpack_from('<QQ', summary, start)
-                    meta_offsets.append((moff, mlen))
-                off = end
-        except (BagFormatError, struct.error, UnicodeDecodeError) as exc:
+            summary = reader.get_summary()
+            metadata = [(m.name, dict(m.metadata)) for m in reader.iter_metadata()] \
+                if summary is not None else []
+        except CUT_ERRORS as exc:
             self.notes.append(f'{self.path.name}: unreadable summary ({exc}): scanned instead')
-            self.schemas.clear()
-            self.channels.clear()
             return False
-        if stats is None:
-            self.notes.append(f'{self.path.name}: summary without statistics: scanned')
+        if summary is None or summary.statistics is None:
+            what = 'footer without summary' if summary is None else 'summary without statistics'
+            self.notes.append(f'{self.path.name}: {what}: scanned')
             return False
-        (msg_count, _n_schemas, _n_channels, _n_att, _n_meta, _n_chunks, t0, t1) = \
-            struct.unpack_from('<QHIIIIQQ', stats, 0)
-        (nbytes,) = _U32.unpack_from(stats, 42)
-        counts = {}
-        for i in range(nbytes // 10):
-            cid, n = struct.unpack_from('<HQ', stats, 46 + 10 * i)
-            counts[cid] = n
-        self.counts = counts
-        if msg_count:
-            self.t_min, self.t_max = t0, t1
-        self.chunk_ranges = chunk_ranges
-        self.data_end = summary_start
+        self.schemas, self.channels = dict(summary.schemas), dict(summary.channels)
+        stats = summary.statistics
+        self.counts = dict(stats.channel_message_counts)
+        if stats.message_count:
+            self.t_min, self.t_max = stats.message_start_time, stats.message_end_time
+        chunks = sorted(summary.chunk_indexes, key=lambda c: c.chunk_start_offset)
+        self.chunk_ranges = [(c.message_start_time, c.message_end_time) for c in chunks]
+        self._chunk_offsets = [c.chunk_start_offset for c in chunks]
+        self.metadata = metadata
         self.has_summary = True
-        for moff, mlen in meta_offsets:
-            f.seek(moff)
-            rec = f.read(mlen)
-            if len(rec) == mlen and rec and rec[0] == OP_METADATA:
-                name, off = _str(rec, 9)
-                values, _ = _map(rec, off)
-                self.metadata.append((name, values))
         return True
 
-    def _scan(self, f) -> None:
-        """No usable summary: read every complete record, counting messages per channel."""
+    def _scan(self, fh) -> None:
+        """No usable summary: count the messages of every complete chunk / loose message."""
         counts: Dict[int, int] = {}
-        t_min = t_max = None
+        accept: Dict[int, tuple] = {}
+
+        def by_channel(cid):
+            accept[cid] = (cid, '')
+            return accept[cid]
+
         n_chunks = 0
-        for kind, payload in self.iter_data(f, scanning=True):
-            if kind == 'chunk':
-                try:
-                    payload = self.chunk_records(payload)
-                except BagFormatError as exc:
-                    self.notes.append(str(exc) + ': dropped from there on')
-                    break
-                n_chunks += 1
-            if payload:
-                chunk_min = chunk_max = None
-                for cid, _seq, lt, _pt, _data in payload:
-                    counts[cid] = counts.get(cid, 0) + 1
-                    chunk_min = lt if chunk_min is None or lt < chunk_min else chunk_min
-                    chunk_max = lt if chunk_max is None or lt > chunk_max else chunk_max
-                if chunk_min is not None:
-                    self.chunk_ranges.append((chunk_min, chunk_max))
-                    t_min = chunk_min if t_min is None else min(t_min, chunk_min)
-                    t_max = chunk_max if t_max is None else max(t_max, chunk_max)
+        for kind, _offset, batch, _ordered in self._batches(fh, accept, by_channel, True):
+            n_chunks += kind == 'chunk'
+            if not batch:
+                continue
+            times = [m.log_time_ns for m in batch]
+            for m in batch:
+                counts[m.topic] = counts.get(m.topic, 0) + 1
+            self.chunk_ranges.append((min(times), max(times)))
         self.counts = counts
-        self.t_min, self.t_max = t_min, t_max
+        if self.chunk_ranges:
+            self.t_min = min(r[0] for r in self.chunk_ranges)
+            self.t_max = max(r[1] for r in self.chunk_ranges)
         self.notes.append(f'{self.path.name}: recovered {sum(counts.values())} messages '
                           f'from {n_chunks} complete chunk(s)')
-
-    # data section ---------------------------------------------------------------------------
-    def iter_data(self, f, scanning: bool = False):
-        """Yield ('chunk', decompressed records bytes) for each complete chunk and
-        ('loose', [(cid, seq, log, pub, data), ...]) for runs of un-chunked messages;
-        when `scanning`, register top-level schemas/channels/metadata found on the way."""
-        f.seek(self.data_start)
-        pos = self.data_start
-        end = self.data_end
-        loose = []
-        while pos + 9 <= end:
-            head = f.read(9)
-            if len(head) < 9:
-                break
-            op, length = _REC.unpack_from(head, 0)
-            if pos + 9 + length > end:
-                if scanning:
-                    self.notes.append(f'{self.path.name}: record (opcode 0x{op:02x}) at byte '
-                                      f'{pos} is cut off: dropped')
-                break
-            if op == OP_CHUNK:
-                body = f.read(length)
-                try:
-                    data = self._chunk_data(body, pos)
-                except BagFormatError as exc:
-                    if scanning:
-                        self.notes.append(str(exc) + ': dropped from there on')
-                    break
-                if loose:
-                    yield 'loose', loose
-                    loose = []
-                yield 'chunk', data
-            elif op == OP_MESSAGE:
-                body = f.read(length)
-                cid, seq, lt, pt = _MSG.unpack_from(body, 0)
-                loose.append((cid, seq, lt, pt, body[22:]))
-            elif op == OP_SCHEMA and scanning:
-                s = _parse_schema(f.read(length))
-                self.schemas[s.id] = s
-            elif op == OP_CHANNEL and scanning:
-                c = _parse_channel(f.read(length))
-                self.channels[c.id] = c
-            elif op == OP_METADATA and scanning:
-                body = f.read(length)
-                name, off = _str(body, 0)
-                values, _ = _map(body, off)
-                self.metadata.append((name, values))
-            elif op in (OP_FOOTER, OP_DATA_END):
-                break
-            else:
-                f.seek(length, 1)
-            pos += 9 + length
-        if loose:
-            yield 'loose', loose
-
-    def _chunk_data(self, body: bytes, pos: int) -> bytes:
-        """The decompressed, CRC-checked records of the chunk record `body` at byte `pos`."""
-        try:
-            _t0, _t1, usize, crc = struct.unpack_from('<QQQI', body, 0)
-            compression, off = _str(body, 28)
-            (rlen,) = _U64.unpack_from(body, off)
-            off += 8
-            if off + rlen > len(body):
-                raise BagFormatError(f'{self.path.name}: chunk at byte {pos} is cut off')
-            data = _decompress(compression, body[off:off + rlen], usize)
-        except BagFormatError:
-            raise
-        except Exception as exc:  # noqa: BLE001 - corrupt compressed data, struct errors
-            raise BagFormatError(f'{self.path.name}: chunk at byte {pos} is unreadable '
-                                 f'({type(exc).__name__}: {exc})') from None
-        if len(data) != usize:
-            raise BagFormatError(f'{self.path.name}: chunk at byte {pos} decompresses to '
-                                 f'{len(data)} bytes, expected {usize}')
-        if crc and zlib.crc32(data) != crc:
-            raise BagFormatError(f'{self.path.name}: chunk at byte {pos} fails its CRC check')
-        return data
-
-    def _register(self, op: int, record) -> None:
-        if op == OP_SCHEMA:
-            s = _parse_schema(record)
-            self.schemas.setdefault(s.id, s)
-        elif op == OP_CHANNEL:
-            c = _parse_channel(record)
-            self.channels.setdefault(c.id, c)
-
-    def chunk_records(self, data: bytes) -> list:
-        """[(cid, seq, log, pub, data)] of the messages in decompressed chunk records."""
-        out = []
-        off, n = 0, len(data)
-        unpack_rec, unpack_msg = _REC.unpack_from, _MSG.unpack_from
-        while off + 9 <= n:
-            op, length = unpack_rec(data, off)
-            start = off + 9
-            off = start + length
-            if off > n:
-                raise BagFormatError(f'{self.path.name}: chunk holds a cut-off record')
-            if op == OP_MESSAGE:
-                cid, seq, lt, pt = unpack_msg(data, start)
-                out.append((cid, seq, lt, pt, data[start + 22:off]))
-            elif op in (OP_SCHEMA, OP_CHANNEL):
-                self._register(op, data[start:off])
-        return out
-
-    def chunk_messages(self, data: bytes, accept: dict, out: list) -> bool:
-        """Append RawMessage of the accepted channels ({cid: (topic, type) or None}) found in
-        decompressed chunk records to `out`; True if they came in log-time order."""
-        off, n = 0, len(data)
-        unpack_rec, unpack_msg = _REC.unpack_from, _MSG.unpack_from
-        append, get = out.append, accept.get
-        prev, ordered = -1, True
-        missing = object()
-        while off + 9 <= n:
-            op, length = unpack_rec(data, off)
-            start = off + 9
-            off = start + length
-            if op == OP_MESSAGE:
-                cid, _seq, lt, pt = unpack_msg(data, start)
-                info = get(cid, missing)
-                if info is None:
-                    continue
-                if info is missing:
-                    raise KeyError(cid)      # the caller resolves the channel and retries
-                append(RawMessage(info[0], info[1], data[start + 22:off], lt, pt))
-                if lt < prev:
-                    ordered = False
-                prev = lt
-            elif op in (OP_SCHEMA, OP_CHANNEL):
-                self._register(op, data[start:off])
-        if off > n:
-            raise BagFormatError(f'{self.path.name}: chunk holds a cut-off record')
-        return ordered
 
     def time_sorted_chunks(self) -> bool:
         """True when chunks do not overlap in log time and come in time order."""
@@ -425,3 +179,127 @@ class McapFile:
                 return False
             last = t1
         return True
+
+    # --- data section ------------------------------------------------------------------------
+    def _records(self, fh, scanning: bool) -> Iterator[Tuple[int, object]]:
+        """(byte offset, Chunk or Message) of the data section, in file order."""
+        if self.has_summary and self._chunk_offsets:
+            for offset in self._chunk_offsets:
+                fh.seek(offset + 9)
+                yield offset, Chunk.read(ReadDataStream(fh))
+            return
+        fh.seek(0)
+        records = StreamReader(fh, emit_chunks=True).records
+        end = 0                          # end of the last complete record
+        while True:
+            try:
+                rec = next(records)
+            except StopIteration:
+                break
+            except CUT_ERRORS as exc:
+                if scanning:
+                    self.recovered_bytes = end
+                    fh.seek(end)
+                    op = fh.read(1)
+                    what = f'record (opcode 0x{op[0]:02x})' if op else 'record'
+                    self.notes.append(f'{self.path.name}: {what} at byte {end} is cut off '
+                                      f'({type(exc).__name__}): dropped')
+                break
+            start, end = end, fh.tell()  # StreamReader yields a record once all of it was read
+            if isinstance(rec, (Chunk, Message)):
+                yield start, rec
+            elif isinstance(rec, (Schema, Channel)):
+                self._register(rec)
+            elif isinstance(rec, Metadata) and scanning:
+                self.metadata.append((rec.name, dict(rec.metadata)))
+            elif isinstance(rec, (DataEnd, Footer)):
+                break
+
+    def _batches(self, fh, accept: dict, resolve, scanning: bool = False):
+        """('chunk' | 'loose', byte offset, [RawMessage], in log-time order?) per readable chunk
+        and per run of loose (un-chunked) messages, in file order."""
+        loose: List[RawMessage] = []
+        loose_at = 0
+        for offset, rec in self._records(fh, scanning):
+            if isinstance(rec, Message):
+                info = accept.get(rec.channel_id, accept)
+                if info is accept:
+                    info = resolve(rec.channel_id)
+                if info is not None:
+                    loose_at = loose_at if loose else offset
+                    loose.append(RawMessage(info[0], info[1], rec.data, rec.log_time,
+                                            rec.publish_time))
+                continue
+            if loose:
+                yield 'loose', loose_at, loose, False
+                loose = []
+            batch: List[RawMessage] = []
+            try:
+                ordered = self.chunk_messages(chunk_bytes(rec), accept, resolve, batch)
+            except BagFormatError as exc:
+                if offset not in self.dropped_chunks:
+                    self.dropped_chunks[offset] = str(exc)
+                    self.notes.append(f'{self.path.name}: chunk at byte {offset} is unreadable '
+                                      f'({exc}): its messages are dropped')
+                continue
+            yield 'chunk', offset, batch, ordered
+        if loose:
+            yield 'loose', loose_at, loose, False
+
+    def chunk_messages(self, data: bytes, accept: dict, resolve, out: list) -> bool:
+        """Append a RawMessage per message of an accepted channel in decompressed chunk `data`;
+        True if they came in log-time order.
+
+        accept: {channel id: (topic, type) or None (not wanted)}; resolve(cid) fills it for a
+        channel seen first here. Schema/Channel records inside the chunk are registered.
+        """
+        off, n = 0, len(data)
+        unpack_rec, unpack_msg = _REC.unpack_from, _MSG.unpack_from
+        append, get = out.append, accept.get
+        missing = accept      # a sentinel no accept value can be
+        prev, ordered = -1, True
+        while off + 9 <= n:
+            op, length = unpack_rec(data, off)
+            start = off + 9
+            off = start + length
+            if off > n:
+                raise BagFormatError('holds a cut-off record')
+            if op == OP_MESSAGE:
+                cid, _seq, lt, pt = unpack_msg(data, start)
+                info = get(cid, missing)
+                if info is missing:
+                    info = resolve(cid)
+                if info is not None:
+                    append(RawMessage(info[0], info[1], data[start + 22:off], lt, pt))
+                    if lt < prev:
+                        ordered = False
+                    prev = lt
+            elif op == OP_SCHEMA:
+                self._register(_record(Schema, data, start, off))
+            elif op == OP_CHANNEL:
+                self._register(_record(Channel, data, start, off))
+        return ordered
+
+    def _register(self, rec) -> None:
+        table = self.schemas if isinstance(rec, Schema) else self.channels
+        table.setdefault(rec.id, rec)
+
+    def messages(self, accept: dict, resolve) -> Iterator[RawMessage]:
+        """RawMessages of the accepted channels in log-time order (see `chunk_messages`)."""
+        streaming = self.time_sorted_chunks()
+        pending: List[RawMessage] = []
+        with open(self.path, 'rb') as fh:
+            for _kind, _offset, batch, ordered in self._batches(fh, accept, resolve):
+                if not streaming:
+                    pending.extend(batch)
+                    continue
+                if not ordered:
+                    batch.sort(key=_log_time)
+                yield from batch
+        if pending:
+            pending.sort(key=_log_time)   # stable: file order among equal log times
+            yield from pending
+
+
+def _log_time(m: RawMessage) -> int:
+    return m.log_time_ns
