@@ -33,19 +33,14 @@ Sample policy (documented choice):
 import json
 import logging
 from pathlib import Path
-from typing import Dict, Iterable, List, NamedTuple, Optional, Tuple
+from typing import Dict, Iterable, List, NamedTuple, Optional
 
 import numpy as np
 
-from contact_estimator.bags.cdr import (
-    FixedLayoutEncoder,
-    decode_joint_states,
-    decode_wrenches,
-    parse_joint_state,
-    parse_wrench_stamped,
-)
+from contact_estimator.bags.cdr import FixedLayoutEncoder, parse_joint_state, parse_wrench_stamped
 from contact_estimator.bags.reader import BagReader
 from contact_estimator.bags.writer import BagWriter
+from contact_estimator.data.contact_samples import ON_INVALID, Drops, TopicStream, clean_samples
 from contact_estimator.data.series import ContactData, MaterialSeries
 from contact_estimator.data.topics import (
     CUSTOM_PREFIX,
@@ -66,8 +61,6 @@ from contact_estimator.physics.materials import Material
 
 LOG = logging.getLogger(__name__)
 
-
-ON_INVALID = ('raise', 'drop')
 
 
 def joint_state_encoder(encode, names=STATE_NAMES) -> FixedLayoutEncoder:
@@ -183,53 +176,6 @@ def _missing_error(bag: BagReader) -> ValueError:
                       f'(topics in the bag: {found})')
 
 
-class _Drops:
-    def __init__(self, on_invalid: str):
-        self.on_invalid = on_invalid
-        self.counts: Dict[str, Dict[str, int]] = {}
-
-    def handle(self, material: str, topic: str, reason: str, bad: np.ndarray, stamps,
-               always_drop: bool = False) -> None:
-        n = int(np.sum(bad))
-        if not n:
-            return
-        first = int(np.asarray(stamps)[np.flatnonzero(bad)[0]])
-        text = (f'{topic}: {n} sample(s) with {reason} (first at stamp {first // 10**9}.'
-                f'{first % 10**9:09d})')
-        if self.on_invalid == 'raise' and not always_drop:
-            raise ValueError(text)
-        LOG.warning('%s: dropped', text)
-        self.counts.setdefault(material, {})
-        self.counts[material][reason] = self.counts[material].get(reason, 0) + n
-
-
-def _order_bad(stamps: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
-    """(duplicate, backwards) masks over stamps in bag order (first occurrence kept)."""
-    n = len(stamps)
-    dup = np.zeros(n, bool)
-    back = np.zeros(n, bool)
-    if n:
-        running = np.maximum.accumulate(stamps)
-        prev_max = np.concatenate([[np.iinfo(np.int64).min], running[:-1]])
-        dup_or_back = stamps <= prev_max
-        _, first_idx = np.unique(stamps, return_index=True)
-        seen_before = np.ones(n, bool)
-        seen_before[first_idx] = False
-        dup = dup_or_back & seen_before
-        back = dup_or_back & ~seen_before
-    return dup, back
-
-
-def _clean(material, topic, stamps, values, drops: _Drops):
-    finite = np.all(np.isfinite(values), axis=1)
-    drops.handle(material, topic, 'NaN/Inf values', ~finite, stamps)
-    dup, back = _order_bad(stamps)
-    drops.handle(material, topic, 'duplicate stamps', dup, stamps)
-    drops.handle(material, topic, 'stamps going backwards', back & ~dup, stamps)
-    keep = finite & ~dup & ~back
-    return stamps[keep], values[keep]
-
-
 def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
                      on_invalid: str = 'raise', physics: Optional[dict] = None) -> ContactData:
     """ContactData from a bag holding /contact/<material>/... topics (see module docstring).
@@ -245,21 +191,21 @@ def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
         raise ValueError(f'on_invalid must be one of {ON_INVALID}, got {on_invalid!r}')
     bag = BagReader(path)
     streams = _contact_streams(bag, materials)
-    wanted_topics = [topic_name(m, k) for m, kinds in streams.items() for k in kinds
-                     if k in ('measured_state', 'applied_force', 'true_state', 'descriptor')]
-    raw: Dict[str, List[bytes]] = {t: [] for t in wanted_topics}
-    for msg in bag.messages(wanted_topics):
-        raw[msg.topic].append(msg.data)
+    decoders = {info.name: TopicStream(info.name, k, info.count)
+                for m, kinds in streams.items() for k, info in kinds.items()
+                if k in ('measured_state', 'applied_force', 'true_state', 'descriptor')}
+    for msg in bag.messages(list(decoders)):
+        decoders[msg.topic].add(msg.data)
     custom = bag.custom_data
-    drops = _Drops(on_invalid)
+    drops = Drops(on_invalid)
     notes = list(bag.notes)
-    series = [_material_series(bag, mat, raw, drops, notes)
+    series = [_material_series(bag, mat, decoders, drops, notes)
               for mat in _material_order(streams, custom)]
     sha, files = bag.digest()
     source = {'kind': 'bag', 'path': str(Path(path).resolve()), 'sha256': sha, 'files': files,
               'onset_ns': {s.material.name: s.onset_ns for s in series},
-              'recovered': bag.recovered, 'notes': notes, 'dropped': drops.counts,
-              'on_invalid': on_invalid, 'library': bag.library,
+              'recovered': bag.recovered, 'recovery': recovery_of(bag), 'notes': notes,
+              'dropped': drops.counts, 'on_invalid': on_invalid, 'library': bag.library,
               'ros_distro': bag.metadata.ros_distro if bag.metadata else None}
     for key, label in (('noise', 'noise'), ('source', 'dataset'), ('physics', 'physics')):
         text = custom.get(CUSTOM_PREFIX + key)
@@ -272,6 +218,19 @@ def read_contact_bag(path, materials: Optional[Iterable[str]] = None,
     source['physics'] = phys
     return ContactData([s.series for s in series], source, mass=phys['mass'],
                        cone_epsilon=phys['cone_epsilon'])
+
+
+def recovery_of(bag: BagReader) -> Optional[dict]:
+    """What was recovered of a cut/killed recording: {files: [{name, messages, chunks_dropped,
+    bytes_read, size}], messages, notes}; None for an intact bag."""
+    if not bag.recovered:
+        return None
+    files = [{'name': f.path.name, 'messages': sum(f.counts.values()),
+              'chunks_dropped': len(f.dropped_chunks), 'bytes_read': f.recovered_bytes,
+              'size': f.size, 'scanned': not f.has_summary}
+             for f in bag.files if not f.has_summary or f.dropped_chunks]
+    return {'files': files, 'messages': sum(x['messages'] for x in files),
+            'bag_messages': bag.message_count, 'notes': list(bag.notes)}
 
 
 def _data_physics(recorded, given: Optional[dict], notes: List[str]) -> dict:
@@ -335,10 +294,10 @@ class _ReadSeries(NamedTuple):
     onset_ns: int
 
 
-def _descriptor_of(bag: BagReader, mat: str, raw) -> Material:
+def _descriptor_of(bag: BagReader, mat: str, decoders) -> Material:
     dtopic = topic_name(mat, 'descriptor')
     decoder = bag.decoder(dtopic)
-    descs = [material_from_descriptor(decoder(d), dtopic) for d in raw[dtopic]]
+    descs = [material_from_descriptor(decoder(d), dtopic) for d in decoders[dtopic].pending]
     material = descs[0]
     if material.name != mat:
         raise ValueError(f'{dtopic}: descriptor names material {material.name!r}, not {mat!r}')
@@ -347,39 +306,47 @@ def _descriptor_of(bag: BagReader, mat: str, raw) -> Material:
     return material
 
 
-def _material_series(bag: BagReader, mat: str, raw, drops: '_Drops', notes: List[str]
+def _covering(common: np.ndarray, stamps: np.ndarray, values: np.ndarray):
+    """(values at the stamps `common` or None when `stamps` lacks some, how many it has)."""
+    if np.array_equal(common, stamps):
+        return np.ascontiguousarray(values), len(common)
+    _, ci, ti = np.intersect1d(common, stamps, assume_unique=True, return_indices=True)
+    return (np.ascontiguousarray(values[ti]) if len(ci) == len(common) else None), len(ci)
+
+
+def _material_series(bag: BagReader, mat: str, decoders, drops: Drops, notes: List[str]
                      ) -> _ReadSeries:
     """One material's series: measured_state and applied_force paired by stamp, cleaned; the
     ground truth when it covers every kept sample."""
-    material = _descriptor_of(bag, mat, raw)
+    material = _descriptor_of(bag, mat, decoders)
     mtopic, ftopic = topic_name(mat, 'measured_state'), topic_name(mat, 'applied_force')
-    ms, mv = decode_joint_states(raw[mtopic], STATE_NAMES, mtopic)
-    fs, fforce, _ = decode_wrenches(raw[ftopic], ftopic)
-    ms, mv = _clean(mat, mtopic, ms, mv, drops)
-    fs, fz = _clean(mat, ftopic, fs, fforce[:, 2:3], drops)
-    common, mi, fi = np.intersect1d(ms, fs, assume_unique=True, return_indices=True)
-    um = np.ones(len(ms), bool)
-    um[mi] = False
-    uf = np.ones(len(fs), bool)
-    uf[fi] = False
-    drops.handle(mat, mtopic, 'no applied_force sample at the same stamp', um, ms, always_drop=True)
-    drops.handle(mat, ftopic, 'no measured_state sample at the same stamp', uf, fs, always_drop=True)
+    ms, mv = clean_samples(mat, mtopic, *decoders[mtopic].arrays(), drops)
+    fs, fz = clean_samples(mat, ftopic, *decoders[ftopic].arrays(), drops)
+    if np.array_equal(ms, fs):      # the usual case: every sample on both topics, no copies
+        common, mv, fz = ms, mv, fz[:, 0]
+    else:
+        common, mi, fi = np.intersect1d(ms, fs, assume_unique=True, return_indices=True)
+        um = np.ones(len(ms), bool)
+        um[mi] = False
+        uf = np.ones(len(fs), bool)
+        uf[fi] = False
+        drops.handle(mat, mtopic, 'no applied_force sample at the same stamp', um, ms,
+                     always_drop=True)
+        drops.handle(mat, ftopic, 'no measured_state sample at the same stamp', uf, fs,
+                     always_drop=True)
+        mv, fz = mv[mi], fz[fi, 0]
     if len(common) == 0:
         raise ValueError(f'bag {bag.path}: material {mat!r} has no measured_state sample '
                          'with an applied_force sample of the same stamp')
     true_state = None
     ttopic = topic_name(mat, 'true_state')
-    if raw.get(ttopic):
-        ts, tv = decode_joint_states(raw[ttopic], STATE_NAMES, ttopic)
-        ts, tv = _clean(mat, ttopic, ts, tv, drops)
-        _, ci, ti = np.intersect1d(common, ts, assume_unique=True, return_indices=True)
-        if len(ci) == len(common):
-            true_state = np.ascontiguousarray(tv[ti])
-        else:
-            notes.append(f'{ttopic}: covers {len(ci)} of {len(common)} samples: ignored')
+    if ttopic in decoders and len(decoders[ttopic]):
+        ts, tv = clean_samples(mat, ttopic, *decoders[ttopic].arrays(), drops)
+        true_state, covered = _covering(common, ts, tv)
+        if true_state is None:
+            notes.append(f'{ttopic}: covers {covered} of {len(common)} samples: ignored')
             LOG.warning('%s', notes[-1])
     t = (common - common[0]).astype(np.float64) / 1e9
-    s = MaterialSeries(material, t, np.ascontiguousarray(mv[mi]), np.ascontiguousarray(fz[fi, 0]),
-                       true_state)
+    s = MaterialSeries(material, t, np.ascontiguousarray(mv), np.ascontiguousarray(fz), true_state)
     s.validate()
     return _ReadSeries(material, s, int(common[0]))
