@@ -1,4 +1,5 @@
-"""Shared fixtures: an isolated DDS domain for the whole test session, the real bags, a tiny model."""
+"""Shared fixtures: an isolated DDS domain for the whole test session, the real bags, a tiny model,
+the quick study, the synthetic contact data and the bag written from it."""
 from pathlib import Path
 
 import pytest
@@ -68,3 +69,22 @@ def quick_study(tmp_path_factory):
     out = tmp_path_factory.mktemp('study') / 'quick'
     assert study.main(QUICK_ARGS + ['--out', str(out)]) == 0
     return out
+
+
+@pytest.fixture(scope='session')
+def contact_data():
+    """Synthetic contact data of all 10 materials (default dataset config, noise 0.01 relative)."""
+    from contact_estimator.config import load_config
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    from contact_estimator.physics.materials import load_materials
+    return synthetic_contact_data(load_materials(), load_config('dataset'), noise_sigma=0.01,
+                                  noise_mode='relative', seed=0)
+
+
+@pytest.fixture(scope='session')
+def contact_bag_dir(contact_data, tmp_path_factory):
+    """`contact_data` written by write_contact_bag: <tmp>/contact (metadata.yaml, contact_0.mcap)."""
+    from contact_estimator.data.contact_bag import write_contact_bag
+    path = tmp_path_factory.mktemp('bags') / 'contact'
+    write_contact_bag(path, contact_data)
+    return path
