@@ -341,10 +341,3 @@ class BagMetadata:
             raise FileNotFoundError(f'no rosbag2 metadata file at {path}')
         return cls.from_yaml(path.read_text(encoding='utf-8'), str(path))
 
-
-def read_metadata(path) -> BagMetadata:
-    return BagMetadata.read(path)
-
-
-def write_metadata(bag_dir, metadata: BagMetadata) -> Path:
-    return metadata.write(bag_dir)

@@ -11,8 +11,11 @@ Channel per topic (message encoding ``cdr``, metadata ``offered_qos_profiles`` (
 ``topic_type_hash`` (RIHS01)); Messages with log_time and publish_time; chunked (zstd by default)
 with message indexes, summary and statistics; and a Metadata record ``rosbag2`` holding
 ``serialized_metadata`` (the bag's metadata record, as rosbag2 >= Iron writes it). ``metadata.yaml``
-(version 9) is written on close. A path ending in ``.mcap`` writes a bare MCAP file (no
-metadata.yaml). With ``split_messages`` / ``split_bytes`` the bag is split into ``<name>_N.mcap``.
+(version 9) is written on close, and on every `flush()` and split (atomic replace) describing what
+is on disk then, so a killed writer leaves a bag directory that lists its files, topics, QoS and
+counts (its last file has no summary: `contact-estimator bag reindex` finishes it). A path ending in
+``.mcap`` writes a bare MCAP file (no metadata.yaml). With ``split_messages`` / ``split_bytes`` the
+bag is split into ``<name>_N.mcap``.
 """
 import time
 from dataclasses import dataclass
@@ -46,6 +49,20 @@ COMPRESSION = {'zstd': CompressionType.ZSTD, 'lz4': CompressionType.LZ4,
 
 class BagWriteError(RuntimeError):
     pass
+
+
+def cdr_encoder(schema: MessageSchema):
+    """CDR encoder (message dict/object -> bytes) of `schema`'s root type, from mcap_ros2.
+
+    The one use of mcap_ros2's private ``_dynamic`` module: mcap-ros2-support 0.6 has no public
+    per-schema encoder (its public ``Writer`` owns the MCAP file: no channel metadata, no split).
+    Pinned in requirements/runtime.txt; test_bag_writer checks the bytes against rclpy's.
+    """
+    from mcap_ros2._dynamic import serialize_dynamic
+    encoders = serialize_dynamic(schema.name, schema.text)
+    if schema.name not in encoders:
+        raise BagWriteError(f'mcap_ros2 could not build an encoder for {schema.name}')
+    return encoders[schema.name]
 
 
 @dataclass
@@ -158,6 +175,10 @@ class BagWriter:
         self._files.append(f.record())
         f.close(self.metadata().info_yaml())
 
+    def _write_metadata(self) -> None:
+        if not self.bare:
+            self.metadata().write(self.path)
+
     def __enter__(self) -> 'BagWriter':
         return self
 
@@ -165,10 +186,12 @@ class BagWriter:
         self.close()
 
     def flush(self) -> None:
-        """Finish the open chunk and hand everything written so far to the OS: if the process
-        dies afterwards, BagReader recovers the file up to here (no summary needed)."""
+        """Finish the open chunk, hand everything written so far to the OS and rewrite
+        metadata.yaml to describe it: if the process dies afterwards, BagReader recovers the file
+        up to here (no summary needed) and `bag reindex` turns it into a complete bag."""
         self._check_open()
         self._file.mcap.flush()
+        self._write_metadata()
 
     def close(self) -> None:
         """Finish the MCAP file(s) (summary, indexes) and write metadata.yaml."""
@@ -176,8 +199,7 @@ class BagWriter:
             return
         self._closed = True
         self._close_file()
-        if not self.bare:
-            self.metadata().write(self.path)
+        self._write_metadata()
 
     # --- topics -----------------------------------------------------------------------------
     def add_topic(self, topic: str, type_name: str,
@@ -241,6 +263,7 @@ class BagWriter:
             f = self._file
             for other in self._topics.values():   # every file declares every topic, as rosbag2
                 f.channel(other)
+            self._write_metadata()                # lists the new file
         cid = f.channel(info)
         data = bytes(data)
         f.mcap.add_message(channel_id=cid, log_time=log_time_ns, data=data,
@@ -257,11 +280,7 @@ class BagWriter:
         """The mcap_ros2 CDR encoder (msg dict/object -> bytes) of `topic`'s schema."""
         info = self._topic(topic)
         if info.encoder is None:
-            from mcap_ros2._dynamic import serialize_dynamic
-            encoders = serialize_dynamic(info.type, info.schema.text)
-            if info.type not in encoders:
-                raise BagWriteError(f'mcap_ros2 could not build an encoder for {info.type}')
-            info.encoder = encoders[info.type]
+            info.encoder = cdr_encoder(info.schema)
         return info.encoder
 
     def write(self, topic: str, msg, log_time_ns: Optional[int] = None,
