@@ -216,13 +216,6 @@ def schema_for(type_name: str) -> MessageSchema:
     return MessageSchema(full, full_text(full), type_hash(full))
 
 
-def try_schema_for(type_name: str) -> Optional[MessageSchema]:
-    try:
-        return schema_for(type_name)
-    except (SchemaNotFoundError, ValueError):
-        return None
-
-
 def split_schema_text(text: str) -> List[Tuple[Optional[str], str]]:
     """Split a ros2msg schema into [(None, root text), ('pkg/Type', dep text), ...]."""
     parts = text.split('\n' + DELIMITER) if not text.startswith(DELIMITER) else \
