@@ -8,7 +8,7 @@ import yaml
 
 from contact_estimator.bags.reader import BagReader
 from contact_estimator.bags.schemas import schema_for
-from contact_estimator.bags.writer import BagWriter
+from contact_estimator.bags.writer import BagWriter, cdr_encoder
 from contact_estimator.data import topics as ct
 
 from bag_helpers import (
@@ -124,3 +124,41 @@ def test_writer_refuses_bad_use(tmp_path):
     (tmp_path / 'junk.mcap').write_bytes(b'not an mcap file at all')
     with pytest.raises(ValueError, match='not an MCAP file'):
         BagReader(tmp_path / 'junk.mcap')
+
+
+def test_flush_and_split_write_metadata_yaml_of_what_is_on_disk(tmp_path):
+    """metadata.yaml follows the recording: after each flush() and each split it describes the files
+    and messages written so far (a killed writer leaves it behind); close() writes the final one."""
+    from rosbags.rosbag2 import Reader
+    from rosbags.rosbag2.errors import ReaderError
+    path = tmp_path / 'live'
+    w = BagWriter(path, split_messages=40, custom_data={'recorded_by': 'test'})
+    w.add_topic('/a', 'std_msgs/msg/String')
+    assert not (path / 'metadata.yaml').exists()
+    for i in range(30):
+        w.write('/a', {'data': str(i)}, log_time_ns=1000 + i)
+    w.flush()
+    info = yaml.safe_load((path / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert info['message_count'] == 30 and info['relative_file_paths'] == ['live_0.mcap']
+    assert info['files'] == [{'path': 'live_0.mcap', 'starting_time': {'nanoseconds_since_epoch': 1000},
+                              'duration': {'nanoseconds': 29}, 'message_count': 30}]
+    assert info['topics_with_message_count'][0]['message_count'] == 30
+    assert info['custom_data'] == {'recorded_by': 'test'}
+    assert not list(path.glob('*.tmp'))                      # replaced atomically
+    # rosbags accepts the metadata and fails only on the unfinished MCAP file (no footer yet)
+    with pytest.raises(ReaderError, match='magic'):
+        with Reader(path):
+            pass
+    for i in range(30, 45):                                  # 40 -> split into live_1.mcap
+        w.write('/a', {'data': str(i)}, log_time_ns=1000 + i)
+    info = yaml.safe_load((path / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert info['relative_file_paths'] == ['live_0.mcap', 'live_1.mcap']
+    assert [f['message_count'] for f in info['files']] == [40, 0]
+    w.flush()
+    info = yaml.safe_load((path / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert [f['message_count'] for f in info['files']] == [40, 5] and info['message_count'] == 45
+    w.close()
+    with Reader(path) as reader:
+        assert reader.message_count == 45
+        assert [bytes(d) for _, _, d in reader.messages()] == \
+            [cdr_encoder(schema_for('std_msgs/msg/String'))({'data': str(i)}) for i in range(45)]

@@ -73,8 +73,9 @@ def test_recorder_sigterm_and_sigkill_mid_stream(ros_env, tmp_path):
     # shift + loop keeps a 10 ms sample spacing across passes: any lost message shows as a gap.
     assert np.all(np.abs(steps - 10_000_000) <= 1), f'gaps/duplicates in the recorded stream: {set(steps.tolist())}'
     assert len(recorded['/contact/material_3/descriptor'][1]) == 1
-    # Killed recorder: no summary, no metadata.yaml; the project's reader recovers the flushed chunks.
-    assert not (kill_out / 'metadata.yaml').exists()
+    # Killed recorder: no summary; metadata.yaml from its last flush; the project's reader recovers
+    # the flushed chunks (test_bag_reindex: `bag reindex` then makes the bag complete).
+    assert (kill_out / 'metadata.yaml').is_file()
     reader = BagReader(kill_out)
     assert reader.recovered
     raws = list(reader.messages())

@@ -12,7 +12,7 @@ The record layer under `bags.reader.BagReader`. `McapFile(path)` indexes one fil
 What stays our own is the per-message hot path: decompressing a chunk (size and CRC checked) and the
 ``struct`` loop over the message records inside it (`chunk_messages`). Through the library's record
 classes that loop is 3.4-3.9x slower (one BytesIO, five reads and a dataclass per message; measured
-on a 1 kHz x 1 h log: docs/bench/bench_bags_1h.json). A chunk that cannot be decompressed or fails
+on a 1 kHz x 1 h log: docs/bench/bench_physics_bags_1h.json). A chunk that cannot be decompressed or fails
 its CRC is skipped with a note (`dropped_chunks`), the rest of the file is still read.
 ``Chunk.read``, ``ReadDataStream`` and ``StreamReader`` are used as mcap 1.6 has them (pinned in
 requirements/runtime.txt).
@@ -198,12 +198,7 @@ class McapFile:
                 break
             except CUT_ERRORS as exc:
                 if scanning:
-                    self.recovered_bytes = end
-                    fh.seek(end)
-                    op = fh.read(1)
-                    what = f'record (opcode 0x{op[0]:02x})' if op else 'record'
-                    self.notes.append(f'{self.path.name}: {what} at byte {end} is cut off '
-                                      f'({type(exc).__name__}): dropped')
+                    self._note_cut(fh, end, exc)
                 break
             start, end = end, fh.tell()  # StreamReader yields a record once all of it was read
             if isinstance(rec, (Chunk, Message)):
@@ -214,6 +209,17 @@ class McapFile:
                 self.metadata.append((rec.name, dict(rec.metadata)))
             elif isinstance(rec, (DataEnd, Footer)):
                 break
+
+    def _note_cut(self, fh, end: int, exc: Exception) -> None:
+        self.recovered_bytes = end
+        if end >= self.size:
+            self.notes.append(f'{self.path.name}: ends after its last complete record (byte '
+                              f'{end}): no summary or footer')
+            return
+        fh.seek(end)
+        op = fh.read(1)
+        self.notes.append(f'{self.path.name}: record (opcode 0x{op[0]:02x}) at byte {end} is cut '
+                          f'off ({type(exc).__name__}): its {self.size - end} bytes are dropped')
 
     def _batches(self, fh, accept: dict, resolve, scanning: bool = False):
         """('chunk' | 'loose', byte offset, [RawMessage], in log-time order?) per readable chunk
