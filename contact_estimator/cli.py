@@ -38,6 +38,9 @@ SUBCOMMANDS = {
                  'ROS 2 node: record contact topics into a rosbag2 MCAP bag', False),
     'demo': ('contact_estimator.demo',
              'end-to-end run: generate, train, replay + estimate live over ROS 2, record, report', True),
+    'bag': ('contact_estimator.bags.cli',
+            'bag tools: info (like ros2 bag info), export (CSV per topic), reindex (repair a killed recording)',
+            False),
     'bench': ('contact_estimator.bench.runner',
               'run all benchmarks and write reports/bench/bench.json', False),
 }

@@ -20,6 +20,7 @@ CONTRACT = {
     'recorder': 'contact_estimator.ros.recorder_node',
     'demo': 'contact_estimator.demo',
     'bench': 'contact_estimator.bench.runner',
+    'bag': 'contact_estimator.bags.cli',
 }
 
 
