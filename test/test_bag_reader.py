@@ -183,3 +183,104 @@ def test_truncated_mcap_recovered_up_to_last_complete_chunk(contact_data, tmp_pa
     # the same file with only the header left: nothing to recover, a clear empty bag
     (tmp_path / 'only_header.mcap').write_bytes(blob[:layout[0][0]])
     assert BagReader(tmp_path / 'only_header.mcap').message_count == 0
+
+
+def _string_bag(path, n=200, chunk_size=512, compression='zstd'):
+    """A bag of n std_msgs/String messages on /a in small chunks; returns the .mcap path."""
+    with BagWriter(path, chunk_size=chunk_size, compression=compression) as w:
+        w.add_topic('/a', 'std_msgs/msg/String')
+        for i in range(n):
+            w.write('/a', {'data': f'message {i}'}, log_time_ns=1000 + i)
+    return path / f'{path.name}_0.mcap'
+
+
+@pytest.mark.parametrize('compression', ['zstd', 'none'])
+def test_corrupt_chunk_of_an_intact_file_is_skipped_with_a_note(tmp_path, compression):
+    """One byte flipped inside chunk 2 of an intact file: that chunk's messages are dropped, every
+    other message is read, and the bag says so (the reader used to stop there silently)."""
+    from mcap.reader import make_reader
+    path = tmp_path / 'corrupt'
+    f = _string_bag(path, compression=compression)
+    layout = chunk_layout(f)
+    everything = file_order_messages(f)
+    assert len(layout) >= 5
+    blob = bytearray(f.read_bytes())
+    start, end, n_bad = layout[2]
+    blob[start + (end - start) // 2] ^= 0xFF        # inside the chunk's (compressed) records
+    f.write_bytes(bytes(blob))
+    with open(f, 'rb') as fh, pytest.raises(Exception):   # the library refuses the whole file
+        list(make_reader(fh, validate_crcs=True).iter_messages())
+    reader = BagReader(path)
+    assert not reader.recovered                     # found only when the chunk is read
+    got = [(r.topic, r.log_time_ns, r.data) for r in reader.messages()]
+    n_before = sum(n for _, _, n in layout[:2])
+    assert got == everything[:n_before] + everything[n_before + n_bad:]
+    assert len(got) == 200 - n_bad and n_bad > 0
+    assert reader.recovered
+    assert any(f'chunk at byte {start} is unreadable' in note for note in reader.notes), reader.notes
+    decoded = [m.data for _, m in reader.decoded()]
+    assert decoded == [f'message {i}' for i in range(200) if not n_before <= i < n_before + n_bad]
+
+
+def test_decoded_skips_undecodable_messages_with_a_note(tmp_path):
+    """decoded() goes on past messages it cannot decode: a service event schema rosbag2 stores with
+    encoding 'unknown' (services of primitive fields), a schema naming a type it does not define,
+    and one malformed CDR payload; each is counted per topic and noted."""
+    from contact_estimator.bags.schemas import MessageSchema
+    unknown = MessageSchema('std_srvs/srv/SetBool_Event', '=' * 80 + '\nSRV: std_srvs/srv/SetBool\n'
+                            'bool data\n---\nbool success\nstring message\n',
+                            'RIHS01_' + '1' * 64, encoding='unknown')
+    broken = MessageSchema('foo_msgs/msg/Broken', 'foo_msgs/Missing inner\n', 'RIHS01_' + '2' * 64)
+    path = tmp_path / 'mixed'
+    with BagWriter(path) as w:
+        w.add_topic('/ok', 'std_msgs/msg/String')
+        w.add_topic('/set_bool/_service_event', unknown.name, schema=unknown)
+        w.add_topic('/broken', broken.name, schema=broken)
+        for i in range(30):
+            w.write('/ok', {'data': f'ok {i}'}, log_time_ns=100 * i)
+            w.write_raw('/set_bool/_service_event', b'\x00\x01\x00\x00' + bytes(8), 100 * i + 1)
+            if i % 3 == 0:
+                w.write_raw('/broken', b'\x00\x01\x00\x00', 100 * i + 2)
+        w.write_raw('/ok', b'\x00\x01\x00\x00\x05', 5000)     # a string whose length is cut off
+        w.write('/ok', {'data': 'last'}, log_time_ns=6000)
+    reader = BagReader(path)
+    got = [(raw.topic, raw.log_time_ns, msg.data) for raw, msg in reader.decoded()]
+    assert got == [('/ok', 100 * i, f'ok {i}') for i in range(30)] + [('/ok', 6000, 'last')]
+    assert reader.undecodable == {'/set_bool/_service_event': 30, '/broken': 10, '/ok': 1}
+    notes = '\n'.join(reader.notes)
+    assert "/set_bool/_service_event: 30 message(s) undecodable, skipped" in notes
+    assert "schema encoding 'unknown'" in notes
+    assert '/broken: 10 message(s) undecodable' in notes and '/ok: 1 message(s) undecodable' in notes
+    # independently (mcap's reader, rosbags' CDR decoder; rosbags' bag reader itself refuses a
+    # schema of encoding 'unknown'): the same /ok messages decode to the same strings
+    from mcap.reader import make_reader
+    theirs = []
+    with open(path / 'mixed_0.mcap', 'rb') as fh:
+        for _, ch, m in make_reader(fh).iter_messages(topics=['/ok']):
+            try:
+                theirs.append(('/ok', m.log_time, jazzy_store().deserialize_cdr(
+                    m.data, 'std_msgs/msg/String').data))
+            except Exception:  # noqa: BLE001 - rosbags refuses the malformed one too
+                pass
+    assert theirs == got
+
+
+def test_split_files_not_yet_listed_in_metadata_are_read(tmp_path):
+    """A writer killed right after starting a new split file: metadata.yaml lists the earlier files
+    only; the reader reads the later <name>_N.mcap too and says so."""
+    path = tmp_path / 'late'
+    with BagWriter(path, split_messages=10) as w:
+        w.add_topic('/a', 'std_msgs/msg/String')
+        for i in range(25):
+            w.write('/a', {'data': str(i)}, log_time_ns=10 + i)
+    meta_file = path / 'metadata.yaml'
+    doc = yaml.safe_load(meta_file.read_text())
+    info = doc['rosbag2_bagfile_information']
+    assert info['relative_file_paths'] == ['late_0.mcap', 'late_1.mcap', 'late_2.mcap']
+    info['relative_file_paths'] = info['relative_file_paths'][:2]
+    info['files'] = info['files'][:2]
+    meta_file.write_text(yaml.safe_dump(doc, sort_keys=False))
+    reader = BagReader(path)
+    assert [f.path.name for f in reader.files] == ['late_0.mcap', 'late_1.mcap', 'late_2.mcap']
+    assert [m.data for _, m in reader.decoded()] == [str(i) for i in range(25)]
+    assert any("['late_2.mcap'] not listed in metadata.yaml" in n for n in reader.notes)
