@@ -13,6 +13,7 @@ from contact_estimator.data.series import ContactData
 
 from bag_helpers import (
     MATERIALS,
+    BagWriterEncoders,
     talker_dir,
     assert_same_contact_data,
     make_series,
@@ -138,3 +139,26 @@ def test_topic_table_matches_the_written_topics(contact_bag_dir):
     assert ct.parse_topic('/contact/material_1/measured_state') == ('material_1', 'measured_state')
     assert ct.parse_topic('/contact/material_1/other') is None
     assert ct.parse_topic('/elsewhere/material_1/measured_state') is None
+
+
+def test_batched_decoding_equals_one_batch(contact_bag_dir, monkeypatch):
+    """read_contact_bag decodes each topic in batches while reading (bounded memory): any batch
+    size gives the same data, also when a topic holds more messages than the bag said."""
+    from contact_estimator.bags.cdr import decode_joint_states
+    from contact_estimator.data import contact_samples
+    from contact_estimator.physics.lugre import STATE_NAMES
+    whole = contact_bag.read_contact_bag(contact_bag_dir)
+    monkeypatch.setattr(contact_samples.TopicStream, 'BATCH', 37)
+    batched = contact_bag.read_contact_bag(contact_bag_dir)
+    assert_same_contact_data(whole, batched)
+    assert batched.source['recovery'] is None and not batched.source['recovered']
+    encode = BagWriterEncoders.get(ct.JOINT_STATE)
+    datas = [encode(ct.joint_state_msg(10**9 + i, [i, 2.0 * i, -i])) for i in range(100)]
+    stream = contact_samples.TopicStream('/x', 'measured_state', expected=3)   # grows past 3
+    for d in datas:
+        stream.add(d)
+    stamps, values = stream.arrays()
+    ref_stamps, ref_values = decode_joint_states(datas, STATE_NAMES)
+    assert len(stream) == 100
+    np.testing.assert_array_equal(stamps, ref_stamps)
+    np.testing.assert_array_equal(values, ref_values)

@@ -233,6 +233,19 @@ def recovery_of(bag: BagReader) -> Optional[dict]:
             'bag_messages': bag.message_count, 'notes': list(bag.notes)}
 
 
+def partial_bag(source: dict) -> Optional[str]:
+    """What makes the bag of `source` (read_contact_bag's) partial, or None when it is whole."""
+    rec = source.get('recovery')
+    if not rec:
+        return None
+    files = ', '.join(f"{f['name']}: {f['messages']} messages from {f['bytes_read']} of "
+                      f"{f['size']} bytes" + (f", {f['chunks_dropped']} corrupt chunk(s) dropped"
+                                              if f['chunks_dropped'] else '')
+                      for f in rec['files'])
+    return (f'bag {source.get("path")} is partial: recovered from a cut or killed recording '
+            f'({files}; {rec["bag_messages"]} messages read in all)')
+
+
 def _data_physics(recorded, given: Optional[dict], notes: List[str]) -> dict:
     """{'mass', 'cone_epsilon', 'from'}: what the bag recorded, else the caller's, else defaults."""
     out = {'mass': 1.0, 'cone_epsilon': CONE_EPSILON, 'from': 'default'}

@@ -43,6 +43,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--on-invalid', choices=('raise', 'drop'), default='raise',
                    help='NaN/Inf samples or non-monotonic stamps in the bag: fail (default) or '
                         'drop them (counted, logged and kept in the provenance)')
+    p.add_argument('--allow-partial', action='store_true',
+                   help='train on a bag recovered from a cut or killed recording (refused without '
+                        'it; the checkpoint provenance records what was recovered)')
     p.add_argument('--out', required=True, help='checkpoint path to write (model.pt)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     p.add_argument('--version', action='version', version=f'contact_estimator {__version__}')
@@ -91,7 +94,7 @@ def main(argv=None) -> int:
 
 def _run(args) -> int:
     from contact_estimator.config import load_config
-    from contact_estimator.data.contact_bag import read_contact_bag
+    from contact_estimator.data.contact_bag import partial_bag, read_contact_bag
     from contact_estimator.data.protocol import build_dataset
     from contact_estimator.data.synthetic import synthetic_contact_data
     from contact_estimator.training.config import training_config
@@ -109,6 +112,11 @@ def _run(args) -> int:
         if not bag.exists():
             raise FileNotFoundError(f'bag not found: {bag}')
         data = read_contact_bag(bag, on_invalid=args.on_invalid, physics=dataset_cfg.get('physics'))
+        partial = partial_bag(data.source)
+        if partial and not args.allow_partial:
+            raise ValueError(f'{partial}. Training on it needs --allow-partial (the checkpoint then '
+                             f'records what was recovered), or repair it: contact-estimator bag '
+                             f'reindex {bag}')
         dropped = data.source.get('dropped')
         if dropped:
             logging.warning('dropped invalid samples while reading %s: %s', bag, dropped)
