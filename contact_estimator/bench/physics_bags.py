@@ -9,6 +9,11 @@ bags:    a contact bag of ~100k messages (quick: ~20k): write rate (write_contac
          (BagReader.decoded with mcap_ros2; read_contact_bag's vectorised path), vs the mcap
          package's reader and rosbags' AnyReader (+ deserialize) as baselines. Goal: >= 100k msg/s
          raw read.
+bags_log: a recorder-style 1 kHz log, 1 h (quick: 1 min), split files, each case in a fresh
+         process: raw and decoded msg/s, peak RSS, the project's reader against the mcap library's
+         readers measured in the same run, and recovery of the log cut mid-file (bench/_bag_log.py).
+         Goals: read_contact_bag of 1 h <= 500 MB peak RSS; the library's CPU time >= the project's
+         (else the project's in-chunk loop would be pointless).
 """
 import os
 import statistics
@@ -60,10 +65,11 @@ def bench_physics(quick: bool) -> dict:
     import torch
     import torchode as to
 
+    from contact_estimator.config import load_config
     from contact_estimator.physics.lugre import PhysicsConfig, simulate
     from contact_estimator.physics.materials import load_materials
     mats = load_materials()
-    cfg = PhysicsConfig.from_config()
+    cfg = PhysicsConfig.from_config(load_config('dataset'))
     simulate(mats, cfg)                                   # warm-up (imports, caches)
     ours_s, traj = _timed(lambda: simulate(mats, cfg), repeat=3 if quick else 7)
     t = traj.t
@@ -140,14 +146,64 @@ def _timed2(fn, repeat=1):
     return statistics.median(walls), statistics.median(cpus), out
 
 
-def bench_bags(quick: bool) -> dict:
+def _baselines(res: dict, bag: Path, topics, repeat: int, quick: bool) -> None:
+    """The mcap package's reader and rosbags' AnyReader (+ deserialize) on the same bag."""
     from mcap.reader import make_reader
     from rosbags.highlevel import AnyReader
     from rosbags.typesys import Stores, get_typestore
+    mcap_file = bag / 'enc_0.mcap'
 
+    def mcap_raw():
+        with open(mcap_file, 'rb') as fh:
+            return sum(1 for _ in make_reader(fh).iter_messages())
+    res['baseline_mcap_raw'] = _timed2(mcap_raw, repeat)
+    store = get_typestore(Stores.ROS2_JAZZY)
+
+    def rosbags_raw():
+        with AnyReader([bag], default_typestore=store) as r:
+            return sum(1 for _ in r.messages())
+    res['baseline_rosbags_raw'] = _timed2(rosbags_raw, repeat=1 if quick else 3)
+
+    def rosbags_decoded():
+        with AnyReader([bag], default_typestore=store) as r:
+            conns = [c for c in r.connections if c.topic in topics]
+            return sum(1 for c, _, d in r.messages(connections=conns)
+                       if r.deserialize(d, c.msgtype) is not None)
+    res['baseline_rosbags_decoded'] = _timed2(rosbags_decoded, repeat=1 if quick else 3)
+
+
+def _bag_summary(res: dict, n: int, size: int) -> dict:
+    """Rates (msg/s by wall and CPU time) of every case, goals and ratios to the baselines."""
+    counts = {'write_contact_bag': n, 'write_raw': n, 'read_raw': n, 'read_contact_bag': n,
+              'baseline_mcap_raw': n, 'baseline_rosbags_raw': n}
+    out = {'messages': n, 'bag_mb': round(size / 1e6, 2), 'compression': 'zstd',
+           'load_average_1min': round(os.getloadavg()[0], 2), 'rates_msg_s': {}}
+    for key, (wall, cpu, result) in res.items():
+        k = counts.get(key, result if isinstance(result, int) else n)
+        out['rates_msg_s'][key] = {'wall': round(k / wall) if wall > 0 else None,
+                                   'cpu': round(k / cpu) if cpu > 0 else None}
+    r = out['rates_msg_s']
+    out['read_raw_goal_msg_s'] = GOAL_READ_MSG_S
+    out['goal_met'] = r['read_raw']['wall'] >= GOAL_READ_MSG_S
+    out['goal_met_cpu'] = r['read_raw']['cpu'] >= GOAL_READ_MSG_S
+    out['read_contact_bag_s'] = round(res['read_contact_bag'][0], 4)
+    for name, ours, base in (('raw_read_vs_mcap_reader', 'read_raw', 'baseline_mcap_raw'),
+                             ('raw_read_vs_rosbags', 'read_raw', 'baseline_rosbags_raw'),
+                             ('vectorised_decode_vs_rosbags_decode',
+                              'decode_vectorised_joint_state', 'baseline_rosbags_decoded'),
+                             ('mcap_ros2_decode_vs_rosbags_decode', 'read_decoded_mcap_ros2',
+                              'baseline_rosbags_decoded')):
+        out[name] = round(r[ours]['cpu'] / r[base]['cpu'], 2)
+    return out
+
+
+def bench_bags(quick: bool) -> dict:
+    from contact_estimator.bags.cdr import decode_joint_states
     from contact_estimator.bags.reader import BagReader
     from contact_estimator.bags.writer import BagWriter
     from contact_estimator.data import contact_bag as ct
+    from contact_estimator.data import topics as topic_defs
+    from contact_estimator.physics.lugre import STATE_NAMES
 
     n_mat, n_samples = 10, (500 if quick else 2500)       # x 4 topics (+ 10 descriptors)
     data = _fake_contact_data(n_mat, n_samples)
@@ -172,9 +228,9 @@ def bench_bags(quick: bool) -> dict:
         def writer_encode():      # BagWriter.write: every message through mcap_ros2's encoder
             k = min(n, 20_000)
             with BagWriter(tmp / 'gen', overwrite=True) as w:
-                w.add_topic('/js', ct.JOINT_STATE)
+                w.add_topic('/js', topic_defs.JOINT_STATE)
                 for i in range(k):
-                    w.write('/js', ct.joint_state_msg(i, (0.1, 0.2, 0.3)), i)
+                    w.write('/js', topic_defs.joint_state_msg(i, (0.1, 0.2, 0.3)), i)
             return k
         res['write_mcap_ros2_encode'] = _timed2(writer_encode)
 
@@ -189,55 +245,32 @@ def bench_bags(quick: bool) -> dict:
             return sum(1 for _ in zip(range(dec_n), it))
         res['read_decoded_mcap_ros2'] = _timed2(decoded_generic, repeat=1 if quick else 3)
         res['decode_vectorised_joint_state'] = _timed2(
-            lambda: len(ct.decode_joint_states(js, ct.STATE_NAMES)[0]), repeat)
+            lambda: len(decode_joint_states(js, STATE_NAMES)[0]), repeat)
         res['read_contact_bag'] = _timed2(lambda: ct.read_contact_bag(tmp / 'enc'), repeat)
         assert len(res['read_contact_bag'][2].series) == n_mat
 
-        mcap_file = tmp / 'enc' / 'enc_0.mcap'
+        _baselines(res, tmp / 'enc', topics, repeat, quick)
+        size = (tmp / 'enc' / 'enc_0.mcap').stat().st_size
+    return _bag_summary(res, n, size)
 
-        def mcap_raw():
-            with open(mcap_file, 'rb') as fh:
-                return sum(1 for _ in make_reader(fh).iter_messages())
-        res['baseline_mcap_raw'] = _timed2(mcap_raw, repeat)
-        store = get_typestore(Stores.ROS2_JAZZY)
+GOAL_LOG_RSS_MB = 500
 
-        def rosbags_raw():
-            with AnyReader([tmp / 'enc'], default_typestore=store) as r:
-                return sum(1 for _ in r.messages())
-        res['baseline_rosbags_raw'] = _timed2(rosbags_raw, repeat=1 if quick else 3)
 
-        def rosbags_decoded():
-            with AnyReader([tmp / 'enc'], default_typestore=store) as r:
-                conns = [c for c in r.connections if c.topic in topics]
-                return sum(1 for c, _, d in r.messages(connections=conns)
-                           if r.deserialize(d, c.msgtype) is not None)
-        res['baseline_rosbags_decoded'] = _timed2(rosbags_decoded, repeat=1 if quick else 3)
-        size = mcap_file.stat().st_size
-    counts = {'write_contact_bag': n, 'write_raw': n, 'read_raw': n, 'read_contact_bag': n,
-              'baseline_mcap_raw': n, 'baseline_rosbags_raw': n}
-    out = {'messages': n, 'bag_mb': round(size / 1e6, 2), 'compression': 'zstd',
-           'load_average_1min': round(os.getloadavg()[0], 2), 'rates_msg_s': {}}
-    for key, (wall, cpu, result) in res.items():
-        k = counts.get(key, result if isinstance(result, int) else n)
-        out['rates_msg_s'][key] = {'wall': round(k / wall) if wall > 0 else None,
-                                   'cpu': round(k / cpu) if cpu > 0 else None}
-    r = out['rates_msg_s']
-    out['read_raw_goal_msg_s'] = GOAL_READ_MSG_S
-    out['goal_met'] = r['read_raw']['wall'] >= GOAL_READ_MSG_S
-    out['goal_met_cpu'] = r['read_raw']['cpu'] >= GOAL_READ_MSG_S
-    out['read_contact_bag_s'] = round(res['read_contact_bag'][0], 4)
-    for name, ours, base in (('raw_read_vs_mcap_reader', 'read_raw', 'baseline_mcap_raw'),
-                             ('raw_read_vs_rosbags', 'read_raw', 'baseline_rosbags_raw'),
-                             ('vectorised_decode_vs_rosbags_decode',
-                              'decode_vectorised_joint_state', 'baseline_rosbags_decoded'),
-                             ('mcap_ros2_decode_vs_rosbags_decode', 'read_decoded_mcap_ros2',
-                              'baseline_rosbags_decoded')):
-        out[name] = round(r[ours]['cpu'] / r[base]['cpu'], 2)
+def bench_bags_log(quick: bool) -> dict:
+    from contact_estimator.bench._bag_log import bench_log
+    with tempfile.TemporaryDirectory(prefix='bench_bag_log_') as tmp:
+        out = bench_log(quick, Path(tmp))
+    out['load_average_1min'] = round(os.getloadavg()[0], 2)
+    rss = out['cases']['own_contact']['peak_rss_mb']
+    out['goal_read_contact_bag_peak_rss_mb'] = GOAL_LOG_RSS_MB
+    out['goal_met'] = rss <= GOAL_LOG_RSS_MB and all(
+        r >= 1.0 for r in out['library_cpu_over_own'].values())
     return out
 
 
 def run(quick: bool = False) -> dict:
-    return {'physics': bench_physics(quick), 'bags': bench_bags(quick)}
+    return {'physics': bench_physics(quick), 'bags': bench_bags(quick),
+            'bags_log': bench_bags_log(quick)}
 
 
 if __name__ == '__main__':  # pragma: no cover
