@@ -194,6 +194,10 @@ def demo_main() -> int:
     return run_executable('demo')
 
 
+def bag_main() -> int:
+    return run_executable('bag')
+
+
 def bench_main() -> int:
     return run_executable('bench')
 

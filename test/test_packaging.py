@@ -20,14 +20,15 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 PACKAGE = 'contact_estimator'
 # One executable per subcommand, same name (test_cli checks the list against cli.SUBCOMMANDS).
-SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'recorder', 'demo', 'bench')
+SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'recorder', 'demo', 'bag',
+               'bench')
 ALIASES = ('train', 'record')
 EXECUTABLES = SUBCOMMANDS + ('contact-estimator',)
 MODULES = {'generate': 'contact_estimator.data.generate', 'trainer': 'contact_estimator.training.cli',
            'study': 'contact_estimator.study.cli', 'replay': 'contact_estimator.ros.replay_node',
            'estimator': 'contact_estimator.ros.estimator_node',
            'recorder': 'contact_estimator.ros.recorder_node', 'demo': 'contact_estimator.demo',
-           'bench': 'contact_estimator.bench.runner'}
+           'bag': 'contact_estimator.bags.cli', 'bench': 'contact_estimator.bench.runner'}
 VENV_BIN = Path(sys.executable).parent
 
 

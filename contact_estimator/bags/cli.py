@@ -16,12 +16,12 @@ from typing import List, Optional
 from contact_estimator.bags.mcap_file import BagFormatError
 from contact_estimator.bags.metadata import MetadataError
 
-PROG = 'contact-estimator bag'
 EXIT_BAD_INPUT = 2
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog=PROG, description=__doc__.splitlines()[0])
+    # no prog=: argparse takes argv[0], which the dispatcher sets (`contact-estimator bag`, or `bag`)
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest='command', required=True, metavar='COMMAND')
     info = sub.add_parser('info', help='print what the bag holds (like ros2 bag info)')
     info.add_argument('path', help='bag directory or .mcap file')
@@ -68,13 +68,14 @@ def _reindex(args) -> int:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
     run = {'info': _info, 'export': _export, 'reindex': _reindex}[args.command]
     try:
         return run(args)
     except (BagFormatError, MetadataError, FileNotFoundError, KeyError, OSError) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
-        print(f'{PROG} {args.command}: error: {msg}', file=sys.stderr)
+        print(f'{parser.prog} {args.command}: error: {msg}', file=sys.stderr)
         return EXIT_BAD_INPUT
 
 
