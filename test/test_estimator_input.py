@@ -97,7 +97,7 @@ def test_fuzz_estimator_callback_never_raises(inprocess_estimator):
               suppress_health_check=list(HealthCheck))
     @given(st.lists(MESSAGES, min_size=FUZZ_BATCH, max_size=FUZZ_BATCH))
     def run(batch):
-        node.clock.reset()
+        node.onset.reset()
         first = last = None
         for msg in batch:
             want = expected_outcome(msg, last)
@@ -130,7 +130,7 @@ def test_regression_position_1_5e154_is_dropped_not_fatal(inprocess_estimator):
     """A JointState position of 1.5e154 (also 1e300) ended the node with OverflowError, rc 1; 1e30 was
     accepted and kept the run's state RMS error at 3.4e29 for good. Now: out_of_range drops."""
     node, _model = inprocess_estimator
-    node.clock.reset()
+    node.onset.reset()
     node.stats.error.reset()
     counts = dict(node.stats.counts)
     sec = 1_700_000_100

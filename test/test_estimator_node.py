@@ -42,9 +42,10 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model, rclpy
                     ros_env, tmp_path, 'rep')
         assert wait_exit(rep, 60) == 0, output_of(rep)
         assert 'timed out' not in output_of(rep)
-        # The last estimates and a diagnostics message that counts them all.
-        probe.spin_until(lambda: probe.last_diag()[2].get('estimated') == '201', 30,
-                         f'diagnostics with 201 estimates; last {probe.last_diag()}')
+        # The last estimates and a diagnostics message that counts them all, once the input stopped
+        # for longer than stale_periods / expected_rate (0.5 s): STALE.
+        probe.spin_until(lambda: probe.last_diag()[2].get('estimated') == '201' and probe.last_diag()[0] == 3,
+                         30, f'STALE diagnostics with 201 estimates; last {probe.last_diag()}')
         assert est.poll() is None, output_of(est)
         assert stop(est, signal.SIGINT) == 0, output_of(est)
     finally:
@@ -97,8 +98,13 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model, rclpy
     # Diagnostics: counts, model identity, latency present.
     diags = [deserialize_message(b, DiagnosticArray) for b in recorded['/diagnostics'][1]]
     assert diags, 'no diagnostics recorded'
-    level, _msg, vals = diag_values(diags[-1])
-    assert level == 0, diags[-1]
+    level, message, vals = diag_values(diags[-1])
+    # Diagnostics tell the truth: the stream ended (STALE), and the tiny model (30 epochs) is far off
+    # the measured v and z (normalised RMS error ~0.95 > mismatch_warn 0.4).
+    assert level == 3 and f'no input on {TOPIC} for' in message, message
+    assert 'model mismatch: recent normalised RMS error' in message, message
+    assert vals['level'] == 'STALE' and float(vals['state_nrms_error_recent_v']) > 0.4, vals
+    assert all(diag_values(d)[0] != 2 for d in diags), 'ERROR while the model was loaded'
     assert int(vals['received']) == 201 and int(vals['estimated']) == 201 and int(vals['dropped']) == 0
     assert vals['method'] == 'data' and vals['checkpoint_sha256'] == file_sha256(tiny_model)[:16]
     assert float(vals['processing_latency_p99_us']) > 0
@@ -135,7 +141,9 @@ def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tin
     corrupt.write_bytes(b'this is not a checkpoint')
     est = start('estimator_node', 'contact_estimator',
                 {'model_path': str(missing), 'material': 'material_3', 'input_topic': '/bad/measured_state',
-                 'descriptor_topic': '/bad/descriptor', 'diagnostics_period': 0.2}, ros_env, tmp_path, 'est_bad')
+                 'descriptor_topic': '/bad/descriptor', 'diagnostics_period': 0.2,
+                 'expected_rate': 0.0},   # a few probe messages, not a stream: no rate or staleness rule
+                ros_env, tmp_path, 'est_bad')
     probe = Probe(rclpy_context)
     model = ContactModel.load(tiny_model)
     try:
@@ -230,7 +238,7 @@ def test_descriptor_set_one_parameter_at_a_time(ros_env, tmp_path, tiny_model, r
     from contact_estimator.models.contact_model import ContactModel
     est = start('estimator_node', 'contact_estimator',
                 {'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': '/one/measured_state',
-                 'diagnostics_period': 0.2}, ros_env, tmp_path, 'est_one')
+                 'diagnostics_period': 0.2, 'expected_rate': 0.0}, ros_env, tmp_path, 'est_one')
     probe = Probe(rclpy_context, prefix='/one')
     model = ContactModel.load(tiny_model)
     custom = {'k': 2500.0, 'sigma0': 150.0, 'mu': 0.42, 'v_s': 0.011}

@@ -1,4 +1,12 @@
-"""ROS-free core of the estimator node: model loading, material resolution, input checks, statistics.
+"""ROS-free core of the estimator node: model loading, material resolution, input checks, estimation
+modes, statistics (the diagnostics rules: ros/health.py).
+
+- `load_model`: a trainer checkpoint (.pt; backends numpy, torch) or an exported .onnx (backend onnx:
+  `contact-estimator export`, models/export.py).
+- `MODES`: how an estimate is made. `trajectory` (today's only mode): the model's state at
+  t = stamp - onset; the measured state is only compared with it (the mismatch signal). A mode names
+  the input topic parameters it subscribes to (`inputs`); an `observer` mode fed by measured_state and
+  applied_force would add its class here and its second input parameter to the node.
 
 - `resolve_material`: an explicit descriptor (k, sigma0, mu, v_s all > 0) or a name looked up in the
   model's table, then config/materials.yaml. A descriptor that is only partly given raises
@@ -20,13 +28,14 @@ from typing import Dict, Mapping, Optional, Sequence, Tuple
 from contact_estimator.config import file_sha256
 from contact_estimator.physics.lugre import STATE_NAMES
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, load_materials, lookup
+from contact_estimator.ros.health import MISMATCH_WINDOW
 from contact_estimator.ros.stats import RateMeter, RunningError, Window
 
 SAMPLE_DROP_REASONS = ('no_model', 'no_material', 'wrong_frame', 'malformed', 'non_finite',
                        'out_of_range', 'out_of_order', 'duplicate', 'inference_error')
 REASONS = SAMPLE_DROP_REASONS + ('unknown_material',)
-OK, WARN, ERROR = 0, 1, 2          # diagnostic_msgs/DiagnosticStatus levels
 DEFAULT_LIMITS = {'delta': 10.0, 'v': 100.0, 'z': 1.0}
+BACKENDS = ('numpy', 'torch', 'onnx')
 
 
 class DescriptorPending(Exception):
@@ -38,15 +47,59 @@ class DescriptorPending(Exception):
                          f'(it takes effect once k, sigma0, mu, v_s are all > 0)')
 
 
-def load_model(path: str):
-    """(model, info dict) or raises ValueError/FileNotFoundError with the reason."""
-    from contact_estimator.models.contact_model import ContactModel
+def load_model(path: str, backend: str = 'numpy'):
+    """(model, info dict) or raises ValueError/FileNotFoundError with the reason. Backend onnx needs
+    an .onnx file written by `contact-estimator export`; numpy and torch a trainer checkpoint."""
     if not path:
         raise ValueError('no model_path set')
-    model = ContactModel.load(path)
+    onnx_file = str(path).endswith('.onnx')
+    if backend == 'onnx':
+        from contact_estimator.models.export import OnnxContactModel
+        if not onnx_file:
+            raise ValueError(f'backend onnx needs an .onnx file (contact-estimator export {path} --onnx '
+                             f'OUT.onnx), got {path}')
+        model = OnnxContactModel.load(path)
+    else:
+        from contact_estimator.models.contact_model import ContactModel
+        if onnx_file:
+            raise ValueError(f'{path} is an exported ONNX model: set backend:=onnx to run it')
+        model = ContactModel.load(path)
     info = {'model_path': str(path), 'method': model.method, 'checkpoint_sha256': file_sha256(path)[:16],
             'config_hash': str(getattr(model, 'checkpoint_info', {}).get('config_hash', ''))}
     return model, info
+
+
+@dataclass(frozen=True)
+class Estimate:
+    f_n: float
+    f_t: float
+    margin: float
+    admissible: bool
+    state: Tuple[float, float, float]      # predicted delta, v, z
+
+
+class TrajectoryMode:
+    """mode trajectory: the model's state at t = stamp - onset (the measured state is not fed back)."""
+    name = 'trajectory'
+    inputs = ('input_topic',)               # parameters naming the topics this mode subscribes to
+
+    def __init__(self, model, backend: str):
+        self.model, self.backend = model, backend
+
+    def reset(self) -> None:
+        """Contact onset reset (~/reset): nothing to forget in this mode."""
+
+    def estimate(self, material, t: float, measured: Sequence[float]) -> Estimate:
+        """The estimate at `t`; ValueError when the model gives a non-finite one."""
+        pred = self.model.predict(material, t, backend=self.backend)
+        est = Estimate(float(pred.f_n), float(pred.f_t), float(pred.margin), bool(pred.admissible),
+                       (float(pred.delta), float(pred.v), float(pred.z)))
+        if not all(map(math.isfinite, (est.f_n, est.f_t, est.margin) + est.state)):
+            raise ValueError(f'non-finite estimate F_n={est.f_n} F_t={est.f_t} state={est.state}')
+        return est
+
+
+MODES = {'trajectory': TrajectoryMode}
 
 
 def check_descriptor_value(key: str, value: float) -> None:
@@ -158,10 +211,11 @@ class EstimatorStats:
         self.estimated = 0
         self.inadmissible = 0
         self.rejected_parameters = 0
-        self.rate = RateMeter(2.0)
+        self.ignored_inactive = 0            # managed node: samples that came while not active
+        self.rate = RateMeter(2.0)           # ticked with the node clock (sim time under use_sim_time)
         self.proc_latency = Window(latency_window)
         self.stamp_latency = Window(latency_window)
-        self.error = RunningError(len(STATE_NAMES), window=200)
+        self.error = RunningError(len(STATE_NAMES), window=MISMATCH_WINDOW)
         self._last_status_counts = dict(self.counts)
         self._last_log: Dict[str, float] = {}
 
@@ -174,21 +228,28 @@ class EstimatorStats:
             return True
         return False
 
-    def estimate(self, measured, predicted, admissible: bool, t_in_ns: int, stamp: int) -> None:
+    def estimate(self, measured, predicted, admissible: bool, t_in_ns: int, stamp: int, now_ns: int) -> None:
+        """Count an estimate; `now_ns` (the node clock) - `stamp` is the stamp-to-publish latency."""
         self.estimated += 1
         if not admissible:
             self.inadmissible += 1
         self.error.add(measured, predicted)
         self.proc_latency.add((time.perf_counter_ns() - t_in_ns) * 1e-3)
-        self.stamp_latency.add((time.time_ns() - stamp) * 1e-3)
+        self.stamp_latency.add((now_ns - stamp) * 1e-3)
+
+    def new_drops(self) -> Dict[str, int]:
+        """Drops by reason since the last call (one diagnostics status to the next)."""
+        new = {r: self.counts[r] - self._last_status_counts[r] for r in REASONS}
+        self._last_status_counts = dict(self.counts)
+        return new
 
     def values(self, model_info: dict, model_path: str, material_label: str, material,
-               pending: str, since_onset: float) -> dict:
+               pending: str, since_onset: float, now_s: float) -> dict:
         dropped = sum(self.counts[r] for r in SAMPLE_DROP_REASONS)
         proc = self.proc_latency.percentiles((50, 99))
         lat = self.stamp_latency.percentiles((50, 99))
         vals = {
-            'input_rate_hz': round(self.rate.rate(), 3),
+            'input_rate_hz': round(self.rate.rate(now_s), 3),
             'received': self.received, 'estimated': self.estimated, 'dropped': dropped,
             **{f'dropped_{r}': self.counts[r] for r in SAMPLE_DROP_REASONS},
             'descriptors_unknown_material': self.counts['unknown_material'],
@@ -205,23 +266,9 @@ class EstimatorStats:
             't_since_onset_s': round(since_onset, 6),
             'state_error_skipped': self.error.skipped,
         }
-        rms, recent = self.error.rms(), self.error.recent_rms()
+        rms, recent, nrms = self.error.rms(), self.error.recent_rms(), self.error.recent_nrms()
         for i, name in enumerate(STATE_NAMES):
             vals[f'state_rms_error_{name}'] = float(f'{rms[i]:.6g}')
             vals[f'state_rms_error_recent_{name}'] = float(f'{recent[i]:.6g}')
+            vals[f'state_nrms_error_recent_{name}'] = float(f'{nrms[i]:.6g}')
         return vals
-
-    def status(self, error: str, pending: str, rate_hz: float) -> Tuple[int, str]:
-        """(level, message) of the next diagnostics message; drops are counted since the last one."""
-        new_drops = {r: self.counts[r] - self._last_status_counts[r] for r in REASONS}
-        self._last_status_counts = dict(self.counts)
-        if error:
-            return ERROR, error
-        notes = []
-        if any(new_drops.values()):
-            notes.append('dropped input: ' + ', '.join(f'{r}={n}' for r, n in new_drops.items() if n))
-        if pending:
-            notes.append(pending)
-        if notes:
-            return WARN, '; '.join(notes)
-        return OK, f'estimating ({rate_hz:.1f} Hz)'

@@ -34,7 +34,8 @@ class Window:
 
 
 class RateMeter:
-    """Events per second over a sliding time window (monotonic clock)."""
+    """Events per second over a sliding time window (monotonic clock, or times passed in: the
+    estimator passes its node clock, so under use_sim_time the rate is in simulated time)."""
 
     def __init__(self, window_s: float = 2.0, clock=time.monotonic):
         self.window_s = float(window_s)
@@ -52,9 +53,19 @@ class RateMeter:
             return 0.0
         return (len(self._times) - 1) / max(self._times[-1] - self._times[0], 1e-9)
 
+    def span(self, now: Optional[float] = None) -> float:
+        """Seconds from the oldest event still in the window to `now` (0 when empty)."""
+        now = self._clock() if now is None else now
+        self.rate(now)
+        return now - self._times[0] if self._times else 0.0
+
+    def reset(self) -> None:
+        self._times.clear()
+
 
 class RunningError:
-    """Running RMS of (measured - predicted), per channel: cumulative and over the last `window` samples.
+    """Running RMS of (measured - predicted), per channel: cumulative and over the last `window` samples,
+    and the recent RMS normalised by the recent RMS of the measured values (the model-mismatch signal).
 
     It cannot overflow: squares are products (a float product gives inf, never OverflowError), a
     sample with a non-finite square is counted in `skipped` and left out, and the cumulative value is
@@ -70,29 +81,45 @@ class RunningError:
         self._recent = collections.deque(maxlen=int(window))
 
     def add(self, measured, predicted) -> None:
-        sq = []
+        sq, msq = [], []
         for m, p in zip(measured, predicted):
-            d = float(m) - float(p)
-            d2 = d * d
-            if not math.isfinite(d2):
+            m = float(m)
+            d = m - float(p)
+            d2, m2 = d * d, m * m
+            if not (math.isfinite(d2) and math.isfinite(m2)):
                 self.skipped += 1
                 return
             sq.append(d2)
+            msq.append(m2)
         self.count += 1
         mean, n = self._mean_sq, self.count
         for i, v in enumerate(sq):
             mean[i] += (v - mean[i]) / n
-        self._recent.append(tuple(sq))
+        self._recent.append((tuple(sq), tuple(msq)))
 
     def rms(self) -> np.ndarray:
         if not self.count:
             return np.full(self.channels, np.nan)
         return np.sqrt(np.asarray(self._mean_sq))
 
+    @property
+    def recent_count(self) -> int:
+        return len(self._recent)
+
     def recent_rms(self) -> np.ndarray:
         if not self._recent:
             return np.full(self.channels, np.nan)
-        return np.sqrt(np.mean(np.asarray(self._recent), axis=0))
+        return np.sqrt(np.mean(np.asarray([sq for sq, _m in self._recent]), axis=0))
+
+    def recent_nrms(self) -> np.ndarray:
+        """Recent RMS error / recent RMS of the measured values, per channel (nan: no samples, or
+        a channel whose measured values were all 0)."""
+        if not self._recent:
+            return np.full(self.channels, np.nan)
+        arr = np.asarray(self._recent)              # (n, 2, channels)
+        err, meas = np.sqrt(arr[:, 0].mean(axis=0)), np.sqrt(arr[:, 1].mean(axis=0))
+        with np.errstate(divide='ignore', invalid='ignore'):
+            return np.where(meas > 0, err / np.where(meas > 0, meas, 1.0), np.nan)
 
     def reset(self) -> None:
         self._mean_sq = [0.0] * self.channels
