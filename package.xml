@@ -47,6 +47,8 @@
   <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-rosbags-pip</test_depend>
   <test_depend>test_msgs</test_depend>
+  <!-- the lifecycle test calls ~/change_state, ~/get_state -->
+  <test_depend>lifecycle_msgs</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -6,8 +6,8 @@ from setuptools import find_packages, setup
 
 PACKAGE = 'contact_estimator'
 # The subcommands of contact_estimator/cli.py (test/test_cli.py checks that the two lists agree).
-SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'recorder', 'demo', 'bag',
-               'bench')
+SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'estimator_lifecycle', 'recorder', 'demo',
+               'bag', 'bench', 'export')
 
 
 def tree(folder):

@@ -34,6 +34,9 @@ SUBCOMMANDS = {
     'estimator': ('contact_estimator.ros.estimator_node',
                   'ROS 2 node: estimate contact forces live from measured state with a trained model',
                   False),
+    'estimator_lifecycle': ('contact_estimator.ros.estimator_lifecycle',
+                            'ROS 2 managed (lifecycle) node: the estimator behind configure/activate',
+                            False),
     'recorder': ('contact_estimator.ros.recorder_node',
                  'ROS 2 node: record contact topics into a rosbag2 MCAP bag', False),
     'demo': ('contact_estimator.demo',
@@ -43,6 +46,9 @@ SUBCOMMANDS = {
             False),
     'bench': ('contact_estimator.bench.runner',
               'run all benchmarks and write reports/bench/bench.json', False),
+    'export': ('contact_estimator.models.export',
+               'export a trained model to ONNX / TorchScript (C++, ros2_control), with a parity check',
+               False),
 }
 # Older names, still accepted: alias -> subcommand.
 ALIASES = {'train': 'trainer', 'record': 'recorder'}
@@ -186,6 +192,10 @@ def estimator_main() -> int:
     return run_executable('estimator')
 
 
+def estimator_lifecycle_main() -> int:
+    return run_executable('estimator_lifecycle')
+
+
 def recorder_main() -> int:
     return run_executable('recorder')
 
@@ -200,6 +210,10 @@ def bag_main() -> int:
 
 def bench_main() -> int:
     return run_executable('bench')
+
+
+def export_main() -> int:
+    return run_executable('export')
 
 
 if __name__ == '__main__':

@@ -145,7 +145,7 @@ def diag_values(arr):
 class Probe:
     """In-process test node: publishes raw input, collects outputs, calls parameter services."""
 
-    def __init__(self, context, prefix='/bad'):
+    def __init__(self, context, prefix='/bad', input_qos=None, node='/contact_estimator'):
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
         from geometry_msgs.msg import WrenchStamped
@@ -155,14 +155,15 @@ class Probe:
         self.node = rclpy.create_node('bad_input_probe', context=context)
         self.executor = SingleThreadedExecutor(context=context)
         self.executor.add_node(self.node)
+        self.target = node
         qos = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
-        self.pub = self.node.create_publisher(JointState, f'{prefix}/measured_state', qos)
+        self.pub = self.node.create_publisher(JointState, f'{prefix}/measured_state', input_qos or qos)
         self.pub_desc = self.node.create_publisher(
             DiagnosticStatus, f'{prefix}/descriptor',
             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL))
         self.wrench, self.diags = [], []
-        self.node.create_subscription(WrenchStamped, '/contact_estimator/wrench', self.wrench.append, qos)
+        self.node.create_subscription(WrenchStamped, f'{node}/wrench', self.wrench.append, qos)
         self.node.create_subscription(DiagnosticArray, '/diagnostics', self.diags.append, 100)
 
     def spin_until(self, cond, timeout, what):
@@ -186,14 +187,14 @@ class Probe:
         from rclpy.parameter import Parameter
         req = SetParametersAtomically.Request()
         req.parameters = [Parameter(k, value=v).to_parameter_msg() for k, v in values.items()]
-        return self.call(SetParametersAtomically, '/contact_estimator/set_parameters_atomically', req).result
+        return self.call(SetParametersAtomically, f'{self.target}/set_parameters_atomically', req).result
 
     def set_param(self, name, value):
         """One ordinary SetParameters request with one parameter (what `ros2 param set` sends)."""
         from rcl_interfaces.srv import SetParameters
         from rclpy.parameter import Parameter
         req = SetParameters.Request(parameters=[Parameter(name, value=value).to_parameter_msg()])
-        results = self.call(SetParameters, '/contact_estimator/set_parameters', req).results
+        results = self.call(SetParameters, f'{self.target}/set_parameters', req).results
         assert len(results) == 1
         return results[0]
 
@@ -202,6 +203,31 @@ class Probe:
         msg = joint_state(stamp_ns, values, frame)
         msg.name = list(names)
         self.pub.publish(msg)
+
+    def stream(self, rate_hz, stamps_and_values, until=None, timeout=30.0, what='stream'):
+        """Publish (stamp ns, values) pairs at `rate_hz` while spinning; stop early when `until()`
+        holds. Returns how many were sent; fails after `timeout` s if `until` never held."""
+        period, sent = 1.0 / rate_hz, 0
+        deadline = time.monotonic() + timeout
+        next_send = time.monotonic()
+        for stamp, values in stamps_and_values:
+            while time.monotonic() < next_send:
+                self.executor.spin_once(timeout_sec=max(0.0, next_send - time.monotonic()))
+            self.send(stamp, values)
+            sent += 1
+            next_send += period
+            if until is not None and until():
+                return sent
+            if time.monotonic() > deadline:
+                break
+        if until is not None and not until():
+            pytest.fail(f'{what}: condition not met after {sent} messages; last diagnostics {self.last_diag()}')
+        return sent
+
+    def diag_with(self, cond, timeout, what):
+        """Spin until a diagnostics message of the estimator satisfies cond(level, message, values)."""
+        self.spin_until(lambda: self.diags and cond(*self.last_diag()), timeout, f'{what}; last {self.last_diag()}')
+        return self.last_diag()
 
     def last_diag(self):
         return diag_values(self.diags[-1]) if self.diags else (None, '', {})

@@ -17,10 +17,12 @@ CONTRACT = {
     'study': 'contact_estimator.study.cli',
     'replay': 'contact_estimator.ros.replay_node',
     'estimator': 'contact_estimator.ros.estimator_node',
+    'estimator_lifecycle': 'contact_estimator.ros.estimator_lifecycle',
     'recorder': 'contact_estimator.ros.recorder_node',
     'demo': 'contact_estimator.demo',
     'bench': 'contact_estimator.bench.runner',
     'bag': 'contact_estimator.bags.cli',
+    'export': 'contact_estimator.models.export',
 }
 
 

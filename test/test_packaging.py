@@ -20,8 +20,8 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 PACKAGE = 'contact_estimator'
 # One executable per subcommand, same name (test_cli checks the list against cli.SUBCOMMANDS).
-SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'recorder', 'demo', 'bag',
-               'bench')
+SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'estimator_lifecycle', 'recorder', 'demo',
+               'bag', 'bench', 'export')
 ALIASES = ('train', 'record')
 EXECUTABLES = SUBCOMMANDS + ('contact-estimator',)
 MODULES = {'generate': 'contact_estimator.data.generate', 'trainer': 'contact_estimator.training.cli',

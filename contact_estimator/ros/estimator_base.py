@@ -8,20 +8,12 @@ the rest. The subscriptions a mode needs are `MODES[mode].inputs` (parameter nam
 """
 import time
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from geometry_msgs.msg import Vector3Stamped, WrenchStamped
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.event_handler import SubscriptionEventCallbacks
-from rclpy.qos import (
-    DurabilityPolicy,
-    HistoryPolicy,
-    QoSCompatibility,
-    QoSPolicyKind,
-    QoSProfile,
-    ReliabilityPolicy,
-    qos_check_compatible,
-)
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from sensor_msgs.msg import JointState
 from std_srvs.srv import Trigger
@@ -30,7 +22,6 @@ from contact_estimator.physics.lugre import STATE_NAMES
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS
 from contact_estimator.ros.estimator_core import (
     MODES,
-    SAMPLE_DROP_REASONS,
     DescriptorPending,
     EstimatorStats,
     OnsetClock,
@@ -41,7 +32,8 @@ from contact_estimator.ros.estimator_core import (
     stamp_ns,
 )
 from contact_estimator.ros.estimator_params import DYNAMIC, MATERIAL_PARAMS, PARAM_BY_NAME, PARAMS, check_params
-from contact_estimator.ros.health import LEVEL_NAMES, InputWatch, Observation, assess
+from contact_estimator.ros.estimator_diagnostics import EstimatorDiagnostics
+from contact_estimator.ros.health import InputWatch
 from contact_estimator.ros.messages import parse_descriptor, parse_joint_state
 from contact_estimator.ros.node_runtime import declare_params
 
@@ -60,7 +52,7 @@ def latched_qos() -> QoSProfile:
     return QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
-class EstimatorBehaviour:
+class EstimatorBehaviour(EstimatorDiagnostics):
     """One measured sample in, one estimate out (or one counted drop); diagnostics that tell the truth."""
 
     def _init_behaviour(self, active: bool):
@@ -72,7 +64,7 @@ class EstimatorBehaviour:
         self.model, self.model_info, self.model_error, self.mode_impl = None, {}, '', None
         self.material_label, self.material, self.material_error, self.pending = '', None, '', ''
         self.configured, self.active, self.done = False, active, False
-        self.subs, self.pubs, self.timer, self.srv_reset = {}, {}, None, None
+        self.subs, self.pubs, self.timer, self.srv_reset, self.diag_pub = {}, {}, None, None, None
         self.watch = InputWatch(*self._now())
         self.last_progress = time.monotonic()
         self.add_on_set_parameters_callback(self.on_set_parameters)
@@ -191,8 +183,9 @@ class EstimatorBehaviour:
         make_pub = self.create_lifecycle_publisher if lifecycle else self.create_publisher
         qos = QoSProfile(depth=p['qos_depth'], reliability=ReliabilityPolicy.RELIABLE)
         self.pubs = {'wrench': make_pub(WrenchStamped, p['wrench_topic'], qos),
-                     'admissibility': make_pub(Vector3Stamped, p['admissibility_topic'], qos),
-                     'diagnostics': make_pub(DiagnosticArray, p['diagnostics_topic'], 10)}
+                     'admissibility': make_pub(Vector3Stamped, p['admissibility_topic'], qos)}
+        # Diagnostics are not a lifecycle publisher: an inactive node says that it is inactive.
+        self.diag_pub = self.create_publisher(DiagnosticArray, p['diagnostics_topic'], 10)
         if p['state_topic']:
             self.pubs['state'] = make_pub(JointState, p['state_topic'], qos)
         for param in MODES[p['mode']].inputs:
@@ -222,11 +215,13 @@ class EstimatorBehaviour:
             self.destroy_subscription(sub)
         for pub in self.pubs.values():
             (self.destroy_lifecycle_publisher if lifecycle else self.destroy_publisher)(pub)
+        if self.diag_pub is not None:
+            self.destroy_publisher(self.diag_pub)
         if self.srv_reset is not None:
             self.destroy_service(self.srv_reset)
         if self.timer is not None:
             self.destroy_timer(self.timer)
-        self.subs, self.pubs, self.timer, self.srv_reset = {}, {}, None, None
+        self.subs, self.pubs, self.timer, self.srv_reset, self.diag_pub = {}, {}, None, None, None
 
     def _log_started(self, what: str) -> None:
         self.get_logger().info(
@@ -328,65 +323,3 @@ class EstimatorBehaviour:
         response.message = 'contact onset reset: the next sample is t = 0'
         self.get_logger().info(response.message)
         return response
-
-    # ---------------------------------------------------------------- diagnostics
-    def diagnostics_values(self) -> dict:
-        return self.stats.values(self.model_info, self.p['model_path'], self.material_label, self.material,
-                                 self.pending, self.onset.since_onset(), self._now()[0])
-
-    def _incompatible_publishers(self):
-        """({topic: policy reason} of publishers whose QoS this node's subscriptions cannot match,
-        publishers on the input topic)."""
-        found, count = {}, -1
-        for param, sub in self.subs.items():
-            infos = self.get_publishers_info_by_topic(sub.topic_name)
-            if param == 'input_topic':
-                count = len(infos)
-            for info in infos:
-                compat, reason = qos_check_compatible(info.qos_profile, sub.qos_profile)
-                if compat == QoSCompatibility.ERROR:
-                    found[sub.topic_name] = reason.replace('ERROR: ', '').rstrip(';')
-        return found, count
-
-    def observe(self) -> Observation:
-        clock_s, steady_s = self._now()
-        incompatible, publishers = self._incompatible_publishers()
-        error = '' if self.model is not None and self.material is not None else \
-            (self.model_error or self.material_error)
-        return Observation(
-            error=error, pending=self.pending, new_drops=self.stats.new_drops(),
-            rate_hz=self.stats.rate.rate(clock_s), input_span_s=self.stats.rate.span(clock_s),
-            silence_s=self.watch.silence(clock_s, steady_s), input_topic=self.subs['input_topic'].topic_name,
-            publishers=publishers,
-            clock_stopped_s=self.watch.clock_stopped_s(steady_s) if self._sim_time() else 0.0,
-            nrms=tuple(self.stats.error.recent_nrms()), nrms_samples=self.stats.error.recent_count,
-            incompatible=incompatible)
-
-    def _sim_time(self) -> bool:
-        return bool(self.get_clock().ros_time_is_active)
-
-    def publish_diagnostics(self):
-        if not self.active:
-            return
-        obs = self.observe()
-        level, message = assess(self.rules, obs)
-        vals = self.diagnostics_values()
-        vals.update({'level': LEVEL_NAMES[level], 'mode': self.p['mode'], 'backend': self.p['backend'],
-                     'expected_rate_hz': self.rules.expected_rate,
-                     'input_silence_s': round(obs.silence_s, 3), 'input_publishers': obs.publishers,
-                     'sim_time': self._sim_time(), 'ignored_while_inactive': self.stats.ignored_inactive})
-        status = DiagnosticStatus(level=bytes([level]), name=f'{self.get_name()}: contact estimation',
-                                  message=message, hardware_id=self.material_label)
-        status.values = [KeyValue(key=k, value=str(v)) for k, v in vals.items()]
-        arr = DiagnosticArray(status=[status])
-        arr.header.stamp = self.get_clock().now().to_msg()
-        self.pubs['diagnostics'].publish(arr)
-        self._log_progress(level, message)
-
-    def _log_progress(self, level: int, message: str) -> None:
-        period, now = self.p['progress_period'], time.monotonic()
-        if period > 0 and now - self.last_progress >= period:
-            self.last_progress = now
-            s = self.stats
-            self.get_logger().info(f'{LEVEL_NAMES[level]}: received {s.received}, estimated {s.estimated}, '
-                                   f'dropped {sum(s.counts[r] for r in SAMPLE_DROP_REASONS)}; {message}')
