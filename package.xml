@@ -32,6 +32,8 @@
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>diagnostic_msgs</exec_depend>
+  <!-- the replay's /clock (rclpy brings lifecycle_msgs for estimator_lifecycle itself) -->
+  <exec_depend>rosgraph_msgs</exec_depend>
   <!-- the demo, the bench and the test suite reserve a private ROS_DOMAIN_ID through it -->
   <exec_depend>domain_coordinator</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -28,4 +28,11 @@ contact_replay:
     exit_when_done: true
     linger: 1.0
     progress_period: 2.0
+    clock: false               # true: publish /clock from the stream's time (for use_sim_time nodes)
+    clock_frequency: 100.0
+    # publisher QoS overrides (read-only at start-up), e.g.
+    # qos_overrides:
+    #   /contact/material_3/measured_state:
+    #     publisher:
+    #       reliability: best_effort
     executor: events

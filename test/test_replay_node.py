@@ -145,6 +145,29 @@ def _log_times(path):
         return [(c.topic, t, None) for c, t, _raw in reader.messages()]
 
 
+def test_replay_publisher_qos_override(ros_env, tmp_path):
+    """qos_overrides.<topic>.publisher.reliability:=best_effort (rclpy QoSOverridingOptions): the replay
+    publishes that topic best effort, as a sensor driver would; the recorder matches and stores the
+    offered QoS (the other topics stay reliable)."""
+    topic = '/contact/material_3/measured_state'
+    out = tmp_path / 'be_rec'
+    rec = start('recorder_node', 'contact_recorder', {'output': str(out), 'topics': ['/contact/material_3/*'],
+                                                       'discovery_period': 0.2}, ros_env, tmp_path, 'be_rec')
+    try:
+        rep = start('replay_node', 'contact_replay',
+                    {'source': 'synthetic', 't_end': 0.3, 'rate': 2.0, 'linger': 0.5,
+                     'wait_for_subscribers': ['*=1'], 'wait_timeout': 30.0,
+                     'qos_overrides': {topic: {'publisher': {'reliability': 'best_effort'}}}},
+                    ros_env, tmp_path, 'be_rep')
+        assert wait_exit(rep, 60) == 0, output_of(rep)
+    finally:
+        assert stop(rec) == 0, output_of(rec)
+    recorded = read_rosbags(out)
+    assert 'BEST_EFFORT' in str(recorded[topic][2][0].reliability), recorded[topic][2]
+    assert 'RELIABLE' in str(recorded['/contact/material_3/applied_force'][2][0].reliability)
+    assert len(recorded[topic][1]) == 31 and len(recorded['/contact/material_3/applied_force'][1]) == 31
+
+
 def test_replay_help_and_bad_parameters(ros_env, tmp_path):
     proc = subprocess.run([PY, '-m', 'contact_estimator.ros.replay_node', '--help'], env=ros_env,
                           capture_output=True, text=True, timeout=60)
@@ -161,6 +184,9 @@ def test_replay_help_and_bad_parameters(ros_env, tmp_path):
                            '-p', f'bag_path:={tmp_path / "missing"}'], env=ros_env, capture_output=True,
                           text=True, timeout=60)
     assert proc.returncode == 1 and 'missing' in proc.stderr and 'Traceback' not in proc.stderr, proc.stderr
+    proc = subprocess.run([PY, '-m', 'contact_estimator.ros.replay_node', '--ros-args', '-p', 'clock:=true',
+                           '-p', 'stamp_mode:=now'], env=ros_env, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 1 and 'clock needs stamp_mode keep or shift' in proc.stderr, proc.stderr
 
 
 def test_restamp_cdr_patches_only_the_header_stamp():

@@ -1,7 +1,8 @@
 """`recorder` node (contact_recorder): records live topics to a rosbag2-compatible MCAP bag.
 
-Raw subscriptions (the wire CDR bytes, never decoded): log_time = the message's received_timestamp,
-publish_time = its source_timestamp. Topics are `topics` (or every topic when empty), discovered every
+Raw subscriptions (the wire CDR bytes, never decoded): log_time = the message's received_timestamp
+(with use_sim_time:=true: the node clock, i.e. /clock time, when the message is taken, as ros2 bag
+record --use-sim-time), publish_time = its source_timestamp. Topics are `topics` (or every topic when empty), discovered every
 `discovery_period` s; each is subscribed once a publisher is seen, with QoS matching what the
 publishers offer (reliable unless one offers best effort; transient_local when all offer it, so latched
 topics such as the material descriptors are caught even when the recorder joins late). Each channel
@@ -20,6 +21,7 @@ import sys
 import time
 from pathlib import Path
 
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.event_handler import SubscriptionEventCallbacks
@@ -52,7 +54,7 @@ PARAMS = [
     Param('flush_period', 1.0, 'float', 'close the open chunk and flush it to disk every this many s (0 = off)'),
     Param('split_messages', 0, 'int', 'start a new <name>_N.mcap after this many messages (0 = never)'),
     Param('overwrite', False, 'bool', 'replace an existing bag at output'),
-    Param('duration', 0.0, 'float', 'stop after this many s (0 = until SIGINT/SIGTERM)'),
+    Param('duration', 0.0, 'float', 'stop after this many s of wall time (0 = until SIGINT/SIGTERM)'),
     Param('progress_period', 5.0, 'float', "log 'recorded N messages' every this many s (0 = never)"),
 ]
 # topic -> (type, field naming the node a message is about)
@@ -119,11 +121,13 @@ class ContactRecorder(Node):
         self.received = self.write_errors = self.ignored_events = self.lost = 0
         self.started = time.monotonic()
         self.discover()
-        self.discovery_timer = self.create_timer(p['discovery_period'], self.discover)
+        # Steady time: under use_sim_time the node clock stands still until /clock comes.
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.discovery_timer = self.create_timer(p['discovery_period'], self.discover, clock=steady)
         if p['flush_period'] > 0:
-            self.flush_timer = self.create_timer(p['flush_period'], self.flush)
+            self.flush_timer = self.create_timer(p['flush_period'], self.flush, clock=steady)
         if p['progress_period'] > 0:
-            self.progress_timer = self.create_timer(p['progress_period'], self.log_progress)
+            self.progress_timer = self.create_timer(p['progress_period'], self.log_progress, clock=steady)
         self.get_logger().info(f'recording {p["topics"] or "all topics"} to {out}')
 
     def _wanted(self, topic: str) -> bool:
@@ -184,12 +188,15 @@ class ContactRecorder(Node):
         writer, counts = self.writer, self.counts
         filtered = bool(self.ignored_nodes) and topic in NODE_EVENT_TOPICS
 
+        clock = self.get_clock()
+
         def on_message(data, info):
             if filtered and self._about_ignored_node(topic, type_name, data):
                 self.ignored_events += 1
                 return
+            log_time = clock.now().nanoseconds if clock.ros_time_is_active else info['received_timestamp']
             try:
-                writer.write_raw(topic, data, info['received_timestamp'], info['source_timestamp'])
+                writer.write_raw(topic, data, log_time, info['source_timestamp'])
             except Exception as exc:  # noqa: BLE001 - a bad message must not end the recording
                 self.write_errors += 1
                 self.get_logger().error(f'cannot write {topic}: {exc}', throttle_duration_sec=1.0)

@@ -15,6 +15,13 @@ stamp_mode         keep:  header stamps as recorded (synthetic: onset + t with t
                    now:   each message stamped with its publish time.
                    For raw bag data only messages whose first field is std_msgs/Header are re-stamped
                    (the 8 stamp bytes right after the CDR encapsulation header are patched).
+clock:=true        also publishes rosgraph_msgs/Clock on /clock (best effort, depth 1, as ros2 bag play
+                   --clock) at clock_frequency Hz of wall time: the stream's recorded time (synthetic: the
+                   stamps; bag: the log times) scaled by `rate`, from the stream start on (also while
+                   waiting for subscribers); with stamp_mode shift, shifted like the stamps; with loop it
+                   keeps increasing. Nodes with use_sim_time:=true then run on the stream's time.
+QoS of each publisher: the source's (synthetic: reliable; bag: as recorded), overridable with the
+standard qos_overrides.<topic>.publisher.{history,depth,reliability,durability} parameters.
 Nothing published is dropped by the publisher: each topic's history holds all its messages of a pass
 (up to max_qos_depth), a reliable publisher never overwrites a message of its history that a
 subscriber has not acknowledged yet (it waits up to ack_timeout for the acknowledgements), and the
@@ -24,9 +31,12 @@ that deep as well (the recorder's default qos_depth is 10000).
 import sys
 import time
 
+from rclpy.clock import Clock as RclpyClock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSPolicyKind, QoSProfile, ReliabilityPolicy
+from rclpy.qos_overriding_options import QoSOverridingOptions
+from rosgraph_msgs.msg import Clock
 
 from contact_estimator.bags.cdr import read_cdr_stamp, restamp_cdr
 from contact_estimator.ros.messages import message_class, ns_to_stamp
@@ -69,7 +79,8 @@ PARAMS = [
           'before a reliable publisher overruns its history (qos_depth messages not yet acknowledged) '
           'and at the end, wait up to this many s for every subscriber to acknowledge (0 = never wait)'),
     Param('wait_for_subscribers', [], 'str[]',
-          "before starting, wait until topics have subscribers: 'TOPIC=N' or '*=N' (every topic)"),
+          "before starting, wait until topics have subscribers: 'TOPIC=N' or '*=N' (every replayed topic; "
+          "/clock only by name)"),
     Param('wait_timeout', 10.0, 'float', 'give up waiting for subscribers after this many s (then start)'),
     Param('settle_time', 0.5, 'float',
           's to wait after wait_for_subscribers is met: a writer can see a reader matched before the '
@@ -77,8 +88,11 @@ PARAMS = [
     Param('exit_when_done', True, 'bool', 'exit (rc 0) when the stream ends (not with loop)'),
     Param('linger', 1.0, 'float', 's to keep publishers alive after the last message before exiting'),
     Param('progress_period', 2.0, 'float', 'log progress every this many s (0 = never)'),
+    Param('clock', False, 'bool', "publish /clock (rosgraph_msgs/Clock) from the stream's recorded time"),
+    Param('clock_frequency', 100.0, 'float', '/clock messages per second of wall time'),
     executor_param(),
 ]
+OVERRIDABLE = (QoSPolicyKind.HISTORY, QoSPolicyKind.DEPTH, QoSPolicyKind.RELIABILITY, QoSPolicyKind.DURABILITY)
 
 
 def make_qos(depth: int, reliability: str, durability: str) -> QoSProfile:
@@ -100,6 +114,10 @@ def check_params(p: dict) -> None:
         raise ValueError(f'parameter max_qos_depth must be >= qos_depth, got {p["max_qos_depth"]}')
     if p['ack_timeout'] < 0:
         raise ValueError(f'parameter ack_timeout must be >= 0, got {p["ack_timeout"]}')
+    if p['clock'] and p['stamp_mode'] == 'now':
+        raise ValueError('parameter clock needs stamp_mode keep or shift (with now, stamps are wall time)')
+    if not p['clock_frequency'] > 0:
+        raise ValueError(f'parameter clock_frequency must be > 0, got {p["clock_frequency"]}')
     check_executor(p['executor'])
 
 
@@ -131,22 +149,13 @@ class ContactReplay(Node):
             self.get_logger().warning(f'skipping topic {topic}: {reason}')
         if not self.source.topics:
             raise ValueError('nothing to publish: no topic left after include/exclude/type checks')
-        self.pubs, self.unacked, self.depth = {}, {}, {}
-        for topic, type_name in sorted(self.source.topics.items()):
-            q = self.source.qos(topic)
-            latched_synthetic = q['durability'] == 'transient_local' and p['source'] == 'synthetic'
-            self.depth[topic] = 1 if latched_synthetic else \
-                min(max(p['qos_depth'], self.source.topic_count(topic)), p['max_qos_depth'])
-            self.pubs[topic] = self.create_publisher(
-                message_class(type_name), self.remap.get(topic, topic),
-                make_qos(self.depth[topic], q['reliability'], q['durability']))
-            # Only reliable publishers get acknowledgements to wait for.
-            if q['reliability'] == 'reliable' and p['ack_timeout'] > 0:
-                self.unacked[topic] = 0
+        self._create_publishers(p)
         for topic, msg in self.source.latched_messages():
             if topic in self.pubs:
                 self.pubs[topic].publish(msg)
         self.wait_rules = parse_wait_rules(p['wait_for_subscribers'])
+        self.pub_clock = self.create_publisher(Clock, '/clock', QoSProfile(
+            depth=1, reliability=ReliabilityPolicy.BEST_EFFORT)) if p['clock'] else None
         self._check_wait_topics()
         self.wait_deadline = time.monotonic() + p['wait_timeout']
         self.ready_at = self.started = self.events = self.pending = self.finished_at = None
@@ -154,13 +163,43 @@ class ContactReplay(Node):
         self.stamp_offset = self.last_offset_ns = 0
         self._shift = None
         self.last_progress = time.monotonic()
-        self.timer = self.create_timer(tick, self.on_tick)
+        self.next_clock, self._clock_msg = 0.0, Clock()
+        self.timer = self.create_timer(tick, self.on_tick, clock=RclpyClock(clock_type=ClockType.STEADY_TIME))
         self.get_logger().info(
             f'replay source={p["source"]} topics={len(self.pubs)} messages={self.source.count} '
-            f'rate={p["rate"]} stamp_mode={p["stamp_mode"]} loop={p["loop"]}')
+            f'rate={p["rate"]} stamp_mode={p["stamp_mode"]} loop={p["loop"]} clock={p["clock"]}')
+
+    def _create_publishers(self, p: dict) -> None:
+        """One publisher per topic: the source's QoS (or the qos_overrides parameters), a history as
+        deep as the topic's messages per pass (qos_depth..max_qos_depth)."""
+        self.pubs, self.unacked, self.depth = {}, {}, {}
+        for topic, type_name in sorted(self.source.topics.items()):
+            q = self.source.qos(topic)
+            latched_synthetic = q['durability'] == 'transient_local' and p['source'] == 'synthetic'
+            depth = 1 if latched_synthetic else \
+                min(max(p['qos_depth'], self.source.topic_count(topic)), p['max_qos_depth'])
+            pub = self.create_publisher(message_class(type_name), self.remap.get(topic, topic),
+                                        make_qos(depth, q['reliability'], q['durability']),
+                                        qos_overriding_options=QoSOverridingOptions(OVERRIDABLE))
+            self.pubs[topic] = pub
+            self.depth[topic] = pub.qos_profile.depth
+            # Only reliable publishers get acknowledgements to wait for.
+            if pub.qos_profile.reliability == ReliabilityPolicy.RELIABLE and p['ack_timeout'] > 0:
+                self.unacked[topic] = 0
+
+    def _publish_clock(self, now: float, offset_ns: int) -> None:
+        """/clock = the stream's recorded time at `offset_ns` after its start (at most clock_frequency Hz)."""
+        if self.pub_clock is None or now < self.next_clock:
+            return
+        period = 1.0 / self.p['clock_frequency']
+        self.next_clock = max(self.next_clock + period, now) if self.next_clock else now + period
+        shift = self._shift if (self.p['stamp_mode'] == 'shift' and self._shift is not None) else 0
+        ns_to_stamp(self.source.start_ns + offset_ns + self.stamp_offset + shift, self._clock_msg.clock)
+        self.pub_clock.publish(self._clock_msg)
 
     def _check_wait_topics(self):
-        published = set(self.pubs) | {self.remap.get(t, t) for t in self.pubs}
+        published = set(self.pubs) | {self.remap.get(t, t) for t in self.pubs} | \
+            ({'/clock'} if self.pub_clock else set())
         for topic, _n in self.wait_rules:
             if topic != '*' and topic not in published:
                 raise ValueError(f'wait_for_subscribers names {topic!r}, which is not published')
@@ -169,6 +208,8 @@ class ContactReplay(Node):
         for topic, n in self.wait_rules:
             pubs = self.pubs.values() if topic == '*' else [
                 pub for t, pub in self.pubs.items() if t == topic or self.remap.get(t) == topic]
+            if topic == '/clock' and self.pub_clock is not None:
+                pubs = [self.pub_clock]
             if any(pub.get_subscription_count() < n for pub in pubs):
                 return False
         return True
@@ -189,6 +230,7 @@ class ContactReplay(Node):
         now = time.monotonic()
         if self.started is None:
             if not self._ready_to_start(now):
+                self._publish_clock(now, 0)
                 return
             self._start_pass(now)
         if self.finished_at is not None:
@@ -196,6 +238,7 @@ class ContactReplay(Node):
                 self.done = True
             return
         due_ns = int((now - self.started) * self.p['rate'] * 1e9)
+        self._publish_clock(now, due_ns)
         while True:
             if self.pending is None:
                 self.pending = next(self.events, None)
@@ -213,6 +256,9 @@ class ContactReplay(Node):
     def _start_pass(self, now):
         self.started = now
         self.events = iter(self.source.events())
+        if self._shift is None and self.p['stamp_mode'] == 'shift':
+            # One constant for stamps and /clock: the stream starts now.
+            self._shift = self.get_clock().now().nanoseconds - self.source.start_ns
 
     def _end_of_pass(self, now):
         self.loops += 1
@@ -267,9 +313,7 @@ class ContactReplay(Node):
         return payload if patched is None else patched
 
     def _shifted(self, stamp_ns: int) -> int:
-        """stamp + (constant chosen at the first shifted message) + loop offset."""
-        if self._shift is None:
-            self._shift = self.get_clock().now().nanoseconds - stamp_ns
+        """stamp + (now - stream start, fixed at the first pass) + loop offset."""
         return stamp_ns + self._shift + self.stamp_offset
 
 

@@ -3,8 +3,10 @@
 A source has `topics` ({topic: type}), `count` (messages per pass), `topic_count(topic)` (messages of
 one topic per pass), `qos(topic)` (reliability and
 durability names), `latched_messages()` (sent once at start), `header_first` ({topic: bool}: the
-message starts with a std_msgs/Header, so raw CDR can be re-stamped) and `events()`: the messages
-in publishing order as `Event`s, each at `offset_ns` of recorded time after the stream start.
+message starts with a std_msgs/Header, so raw CDR can be re-stamped), `start_ns` (the recorded time of
+the stream start: synthetic, the first stamp; bag, the first selected message's log time; /clock
+counts from it) and `events()`: the messages in publishing order as `Event`s, each at `offset_ns` of
+recorded time after the stream start.
 """
 from functools import partial
 from typing import Dict, Iterator, List, Optional, Sequence, Tuple
@@ -72,6 +74,7 @@ class SyntheticSource:
         self.header_first: Dict[str, bool] = {}   # payloads are message objects, stamped directly
         self.dt = float(cfg.get('time', {}).get('dt', 0.01))
         self.count = sum(4 * len(s.t) for s in self.data.series)
+        self.start_ns = DEFAULT_ONSET_NS + seconds_to_ns(self.data.series[0].t[0])
 
     def topic_count(self, topic: str) -> int:
         return 1 if topic in self.latched else len(self.data.series[0].t)
@@ -135,6 +138,17 @@ class BagSource:
             profiles = getattr(info, 'offered_qos_profiles', None) or []
             self._qos[name] = profiles[0] if profiles else {}
         self.count = sum(self.reader.topics[t].count for t in self.topics)
+        self.start_ns = self._first_log_time()
+
+    def _first_log_time(self) -> int:
+        if not self.topics:
+            return 0
+        messages = self.reader.messages(list(self.topics))
+        try:
+            first = next(messages, None)
+        finally:
+            getattr(messages, "close", lambda: None)()
+        return first.log_time_ns if first is not None else 0
 
     def topic_count(self, topic: str) -> int:
         return int(self.reader.topics[topic].count)
