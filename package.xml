@@ -20,6 +20,7 @@
          mcap==1.6.0     the MCAP reader/writer (no rosdep key); it brings zstandard and lz4, which
                          the bag reader imports for compressed chunks.
          ray==2.60.0     the study's executor (each trained model a Ray task; no rosdep key).
+         onnx==1.23.2, onnxscript==0.7.2   model export (torch.onnx's exporter; no rosdep keys).
        mcap-ros2-support below resolves to pip as well (rosdep's own rule). -->
 
   <!-- run time: the nodes, the CLI, the demo and the study -->
@@ -41,6 +42,8 @@
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>mcap-ros2-support</exec_depend>
+  <!-- the estimator's backend onnx and the export check (rosdep's rule: pip onnxruntime) -->
+  <exec_depend>python3-onnxruntime-pip</exec_depend>
 
   <!-- tests and benchmarks only. Without a rosdep key (pip, requirements/test.txt): torchode
        (the reference ODE solver of the tests and the physics benchmark), colcon (the packaging

@@ -29,6 +29,7 @@ ROSDEP_KEY = {
     'pytest': 'python3-pytest',
     'rosbags': 'python3-rosbags-pip',
     'hypothesis': 'python3-hypothesis',
+    'onnxruntime': 'python3-onnxruntime-pip',
 }
 # Python imports without a rosdep key: installed with pip, from this requirements line.
 PIP_ONLY = {
@@ -38,6 +39,7 @@ PIP_ONLY = {
     'lz4': 'mcap',           # a dependency of mcap (compressed chunks)
     'torchode': 'torchode',
     'ray': 'ray',
+    'onnx': 'onnx',
 }
 # Declared run-time keys that the code needs without importing them.
 USED_WITHOUT_IMPORT = {
