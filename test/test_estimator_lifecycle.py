@@ -44,6 +44,9 @@ def test_lifecycle_configure_activate_deactivate_cleanup_shutdown(ros_env, tmp_p
         assert _transition(probe, Transition.TRANSITION_CONFIGURE) is False
         assert _state(probe) == 'unconfigured'
         assert probe.set_param('model_path', str(tiny_model)).successful
+        # While unconfigured, start-up parameters may change too (they apply at configure).
+        assert probe.set_param('expected_rate', 20.0).successful
+        assert not probe.set_param('executor', 'single_threaded').successful
         assert _transition(probe, Transition.TRANSITION_CONFIGURE) is True
         assert _state(probe) == 'inactive'
         probe.spin_until(lambda: probe.pub.get_subscription_count() >= 1, 30, 'the subscription made at configure')
@@ -59,6 +62,9 @@ def test_lifecycle_configure_activate_deactivate_cleanup_shutdown(ros_env, tmp_p
         probe.spin_until(lambda: len(probe.wrench) >= 1, 20, 'the first estimate after activate')
         level, _msg, vals = probe.diag_with(lambda lv, m, v: v.get('estimated') == '1', 20, 'diagnostics when active')
         assert vals['ignored_while_inactive'] == '3' and vals['received'] == '1' and level == 0, vals
+        assert vals['expected_rate_hz'] == '20.0'
+        res = probe.set_param('expected_rate', 50.0)       # configured: fixed
+        assert not res.successful and 'fixed once configured' in res.reason, res.reason
         pred = model.predict(model.material('material_3'), 0.0)
         assert abs(probe.wrench[0].wrench.force.z - float(pred.f_n)) <= 1e-5 * abs(float(pred.f_n)) + 1e-4
         # Deactivate: ignored again; activate: estimating again.

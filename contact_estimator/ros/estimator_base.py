@@ -63,7 +63,7 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         self.onset = OnsetClock()
         self.model, self.model_info, self.model_error, self.mode_impl = None, {}, '', None
         self.material_label, self.material, self.material_error, self.pending = '', None, '', ''
-        self.configured, self.active, self.done = False, active, False
+        self.configured, self.active, self.done, self.managed = False, active, False, not active
         self.subs, self.pubs, self.timer, self.srv_reset, self.diag_pub = {}, {}, None, None, None
         self.watch = InputWatch(*self._now())
         self.last_progress = time.monotonic()
@@ -78,7 +78,11 @@ class EstimatorBehaviour(EstimatorDiagnostics):
 
     # ---------------------------------------------------------------- configuration
     def _configure(self) -> str:
-        """Load model and material: '' or the reason one is missing."""
+        """Check the parameters, load model and material: '' or the reason one is missing."""
+        try:
+            self.limits, self.rules = check_params(self.p)
+        except ValueError as exc:
+            return str(exc)
         self.configured = True
         self._try_load(self.p['model_path'], at_start=True)
         self._try_material(self.p, at_start=True)
@@ -133,10 +137,13 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         for param in params:
             if param.name not in PARAM_BY_NAME:
                 continue
-            if param.name not in DYNAMIC:
+            # Unconfigured (lifecycle): any parameter but the executor may change; it applies at configure.
+            fixed = param.name not in DYNAMIC and (self.configured or param.name == 'executor')
+            if fixed:
                 if param.value != self.p.get(param.name):
-                    return {}, SetParametersResult(successful=False,
-                                                   reason=f'{param.name} is fixed at start-up; restart the node')
+                    when = 'once configured (cleanup, set it, configure)' if self.managed else \
+                        'at start-up; restart the node'
+                    return {}, SetParametersResult(successful=False, reason=f'{param.name} is fixed {when}')
                 continue
             try:
                 changes[param.name] = PARAM_BY_NAME[param.name].coerce(param.value)

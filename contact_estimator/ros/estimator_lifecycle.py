@@ -4,7 +4,8 @@ The same parameters, topics, services and diagnostics as the `estimator` executa
 estimator.yaml fits both), driven through the standard lifecycle services ~/change_state,
 ~/get_state, ~/get_available_transitions (lifecycle_msgs), e.g. `ros2 lifecycle set
 /contact_estimator configure`:
-  unconfigured  parameters only; nothing subscribed or published
+  unconfigured  parameters only; nothing subscribed or published. Every parameter but executor may
+                be set now (they apply at configure); once configured only the [dynamic] ones
   configure     loads the model (model_path) and the material; creates publishers, subscriptions,
                 ~/reset and the diagnostics timer. A model or material that cannot be loaded makes
                 the transition fail (back to unconfigured, the reason in the log); set model_path
