@@ -125,6 +125,11 @@ def test_recorder_leaves_out_the_replaying_nodes_own_events(ros_env, tmp_path, r
                             {'source': 'bag', 'bag_path': str(source), 'wait_for_subscribers': ['/chatter=2'],
                              'wait_timeout': 30.0, 'linger': 0.2}, ros_env, tmp_path, f'{tag}_replay')
                 wait_for_text(rec, 'recording /chatter', 30)     # recorder and replay have matched
+                # ... on /chatter; the replay's /rosout and /parameter_events writers come in the same
+                # discovery round, which can lag on a loaded machine: wait until the graph has them.
+                probe.spin_until(lambda: all(
+                    'contact_replay' in [i.node_name for i in probe.node.get_publishers_info_by_topic(t)]
+                    for t in ('/rosout', '/parameter_events')), 20, "the replay's own event publishers")
                 # A parameter event of the replay node while it runs (it accepts any set).
                 req = SetParameters.Request(parameters=[Parameter('progress_period', value=3.0).to_parameter_msg()])
                 assert probe.call(SetParameters, '/contact_replay/set_parameters', req).results[0].successful
