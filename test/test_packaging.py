@@ -27,8 +27,10 @@ EXECUTABLES = SUBCOMMANDS + ('contact-estimator',)
 MODULES = {'generate': 'contact_estimator.data.generate', 'trainer': 'contact_estimator.training.cli',
            'study': 'contact_estimator.study.cli', 'replay': 'contact_estimator.ros.replay_node',
            'estimator': 'contact_estimator.ros.estimator_node',
+           'estimator_lifecycle': 'contact_estimator.ros.estimator_lifecycle',
            'recorder': 'contact_estimator.ros.recorder_node', 'demo': 'contact_estimator.demo',
-           'bag': 'contact_estimator.bags.cli', 'bench': 'contact_estimator.bench.runner'}
+           'bag': 'contact_estimator.bags.cli', 'bench': 'contact_estimator.bench.runner',
+           'export': 'contact_estimator.models.export'}
 VENV_BIN = Path(sys.executable).parent
 
 
