@@ -1,21 +1,25 @@
 """Where the study's cells run: `RayExecutor`, each cell a Ray task.
 
 It streams a `CellOutcome` per cell as it finishes, in completion order; leaving the stream early
-(an error, SIGINT, SIGTERM: KeyboardInterrupt) cancels the cells still outstanding, and what has
-finished has already been handed to the caller (the runner writes it to results.json).
+(an error, SIGINT, SIGTERM: KeyboardInterrupt) abandons the cells still outstanding, and what has
+finished has already been handed to the caller (the runner writes it to results.json). The
+outstanding cells are not `ray.cancel`-ed: in Ray 2.x a cancel that races a task's completion
+aborts the driver ("Check failed: it != submissible_tasks_.end()", ray-project/ray#54798; it
+failed our SIGTERM test in CI). They stop when the session ends instead: `ray.shutdown()` kills
+an embedded instance's workers, and on a cluster the tasks of a driver that disconnects are
+killed with it (their owner is gone).
 
 An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
 `slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
 benchmark's baseline (bench.study.SpawnPoolExecutor, the process pool the study used before Ray:
 measured no faster on the `--quick` study, so the study itself has no other executor).
 """
-from typing import Iterable, Iterator, List, Optional
+from typing import Iterable, Iterator, Optional
 
 from contact_estimator.study.cell_task import CellOutcome, CellPayload, failed_outcome, run_cell
 from contact_estimator.study.ray_session import ClusterInfo, import_ray, ray_session
 
 POLL_S = 1.0           # ray.wait timeout: signal handlers run at least this often
-CANCEL_WAIT_S = 10.0   # bounded wait for cancelled tasks to stop
 MAX_RETRIES = 3        # Ray reruns a cell whose worker or node died (not an exception in it)
 
 
@@ -69,14 +73,10 @@ class RayExecutor:
                                             max_retries=self.max_retries)
         ref = ray.put(payload)          # the ground truth travels once, as an object
         pending = {task.remote(cell, ref): cell for cell in cells}
-        try:
-            while pending:
-                ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
-                for done in ready:
-                    yield self._outcome(ray, done, pending.pop(done))
-        except BaseException:
-            self.cancel(ray, list(pending))
-            raise
+        while pending:          # leaving early: the session's end stops what is outstanding
+            ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
+            for done in ready:
+                yield self._outcome(ray, done, pending.pop(done))
 
     @staticmethod
     def _outcome(ray, ref, cell: dict) -> CellOutcome:
@@ -84,17 +84,6 @@ class RayExecutor:
             return ray.get(ref, timeout=60)
         except (ray.exceptions.RayError, TimeoutError) as exc:   # retries exhausted, node lost
             return failed_outcome(cell, f'{type(exc).__name__}: {str(exc).splitlines()[0]}')
-
-    @staticmethod
-    def cancel(ray, refs: List) -> None:
-        """Cancel the outstanding cells (force: stop the ones running); bounded wait."""
-        for ref in refs:
-            try:
-                ray.cancel(ref, force=True)
-            except Exception:  # noqa: BLE001 - finished or lost meanwhile: nothing to cancel
-                pass
-        if refs:
-            ray.wait(refs, num_returns=len(refs), timeout=CANCEL_WAIT_S)
 
 
 def make_executor(workers: int = 2, address: Optional[str] = None, device: str = 'cpu',

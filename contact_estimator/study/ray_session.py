@@ -112,7 +112,7 @@ def _cluster_info(ray, embedded: bool, address: str, init_s: float, temp_dir) ->
 @contextmanager
 def _keep_sigterm_handler():
     """ray.init() installs its own SIGTERM handler (exit without cleanup): keep the caller's, so
-    SIGTERM still cancels the outstanding cells cleanly."""
+    SIGTERM still ends the run cleanly (the finished cells kept)."""
     main = threading.current_thread() is threading.main_thread()
     previous = signal.getsignal(signal.SIGTERM) if main else None
     try:

@@ -132,7 +132,7 @@ def execute(plan: StudyPlan, executor, store: CellStore, device: str, progress: 
                 log(f'study: [{store.n_ok + store.n_failed}/{len(plan.todo)}] {outcome.cell_id} '
                     f'{outcome.status} in {outcome.wall_s:.1f} s')
     finally:
-        stream.close()      # on an interrupt: cancels the outstanding cells
+        stream.close()      # on an interrupt: the session's end stops the outstanding cells
         bar.close()
 
 
