@@ -58,3 +58,18 @@ def tiny_model(tmp_path_factory):
     path = tmp_path_factory.mktemp('model') / 'tiny.pt'
     model.save(path, {'note': 'node tests tiny model'})
     return path
+
+
+TRAINING_MATERIALS = ('material_1', 'material_4', 'material_7', 'material_3')
+
+
+@pytest.fixture(scope='session')
+def small():
+    """Small training data for the training tests: 3 training materials + 1 held-out
+    (material_3), 2 s of contact; (ContactData, dataset config)."""
+    from contact_estimator.config import deep_update, load_config
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    from contact_estimator.physics.materials import load_materials
+    mats = [m for m in load_materials() if m.name in TRAINING_MATERIALS]
+    dcfg = deep_update(load_config('dataset'), {'time': {'t_end': 2.0}})
+    return synthetic_contact_data(mats, dcfg), dcfg

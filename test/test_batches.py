@@ -1,0 +1,77 @@
+"""training.batches: the stencil plan (each stencil point evaluated once) and the mini-batches."""
+import numpy as np
+import pytest
+import torch
+
+from contact_estimator.data.protocol import build_dataset
+from contact_estimator.training.config import training_config
+
+
+@pytest.mark.parametrize('collocation', ['paper', 'dense'])
+def test_stencil_plan_gives_the_same_objective_with_fewer_evaluations(small, collocation):
+    """The deduplicated evaluation (StencilPlan) against the plain one: 3 evaluations per
+    collocation row (t - dt, t, t + dt) plus one per training row, an independent code path."""
+    from contact_estimator.models.networks import ContactNet
+    from contact_estimator.training.batches import StencilPlan
+    from contact_estimator.training.objective import Objective, Problem
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    cfg = training_config('quick')
+    torch.manual_seed(0)
+    prob = Problem(ds, 'pinn_penalty', cfg, collocation)
+    net = ContactNet(cfg['architecture'])
+    dedup, plain = Objective(net, prob, 'pinn_penalty', cfg), Objective(net, prob, 'pinn_penalty', cfg)
+    plain.dedup = False
+    a, b = dedup.terms(True, True), plain.terms(True, True)
+    assert set(a) == set(b)
+    for key in a:
+        np.testing.assert_allclose(float(a[key].detach()), float(b[key].detach()), rtol=2e-4, err_msg=key)
+    plan = dedup.plan(prob.train, prob.coll, True)
+    n_requested = 3 * len(prob.coll) + (0 if prob.coll_is_train else len(prob.train))
+    grid = len(data.series[0].t)
+    # every grid point of every material it touches once, plus the two stamps outside [0, t_end]
+    n_mats = len(np.unique(prob.coll.mi.numpy()))
+    assert plan.n_points <= n_mats * (grid + 2) < n_requested / 1.5
+    # gradients agree too
+    net.zero_grad()
+    a['total'].backward()
+    g_a = [p.grad.clone() for p in net.parameters() if p.grad is not None]
+    net.zero_grad()
+    plain.terms(True, True)['total'].backward()
+    g_b = [p.grad.clone() for p in net.parameters() if p.grad is not None]
+    for x, y in zip(g_a, g_b):
+        np.testing.assert_allclose(x.numpy(), y.numpy(), rtol=2e-3, atol=1e-6 * float(y.abs().max()))
+    # off-grid stamps: no plan (the caller falls back to the plain evaluation)
+    off = prob.coll.take(torch.arange(len(prob.coll)))
+    off.tick = None
+    assert StencilPlan.build(off, None, prob.dt) is None
+
+
+@pytest.mark.parametrize('collocation', ['paper', 'dense'])
+def test_block_batches_cover_every_row_once_per_epoch(small, collocation):
+    from contact_estimator.training.batches import Batches
+    from contact_estimator.training.objective import Problem
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    prob = Problem(ds, 'pinn', training_config('quick'), collocation)
+    batches = Batches(prob, 100, seed=3, mode='blocks', block_length=8)
+    assert batches.mode == 'blocks' and batches.n == int(np.ceil(len(prob.train) / 100))
+    seen_train, seen_coll, n = [], [], 0
+    for tr, c in batches.epoch():
+        n += 1
+        key = lambda rows: (rows.mi * 10 ** 7 + rows.tick).tolist()
+        seen_train += key(tr)
+        seen_coll += key(c)
+        if collocation == 'dense':      # a batch's data rows sit at its collocation points
+            assert set(key(tr)) <= set(key(c))
+    assert n <= batches.n
+    all_train = (prob.train.mi * 10 ** 7 + prob.train.tick).tolist()
+    all_coll = (prob.coll.mi * 10 ** 7 + prob.coll.tick).tolist()
+    assert sorted(seen_train) == sorted(all_train)
+    assert sorted(seen_coll) == sorted(all_coll)
+    # min_batches: small data gets at least that many optimiser steps per epoch
+    few = Batches(prob, 10 ** 6, seed=3, min_batches=4)
+    assert Batches(prob, None, seed=3, min_batches=4).full     # null batch size: full batch
+    assert not few.full and few.n == 4 and len(list(few.epoch())) == 4
+    with pytest.raises(ValueError, match='batching mode'):
+        Batches(prob, 100, seed=3, mode='shuffled')
