@@ -42,6 +42,11 @@ architecture:
     # delta, v scales also times (k_ref / k)^p, k_ref = geometric mean k of the training
     # materials (quasi-static delta ~ F_ext / k); 0 disables
     stiffness_power: 1.0
+    # method pinn_hard: z = c tanh(z_raw / c), c = (1 - cone_margin) mu k |delta| / sigma0, so
+    # |F_t| < mu |F_n| by construction (networks.cone_project); the relative margin is far above
+    # float32 rounding (~1e-7), so the float32 forces of ContactModel.predict satisfy the cone
+    # exactly, without the 0.01 N epsilon of the violation count
+    cone_margin: 1.0e-3
   ude:
     hidden: [32, 16]
     s0: 100.0              # log s initialised to log(100)
@@ -75,6 +80,8 @@ schedule:
     weight_decay: 1.0e-4
     clip_value: 0.3        # element-wise gradient clipping
     patience: 150          # early stopping on the validation loss (best weights restored)
+    min_epochs: 0          # no early stop before this epoch
+    min_delta: 0.0         # an epoch improves when val < best * (1 - min_delta)
     # mini-batches of the training rows per epoch (null: full batch). Full batch at lr 1e-4 gives
     # only 1300 Adam steps and underfits (measured val nMSE 0.131 vs 0.029 with 256, data, dense)
     batch_size: 256
@@ -90,6 +97,8 @@ schedule:
     betas: [0.9, 0.999]
     weight_decay: 5.0e-5
     clip_value: 0.3
+    # physics weight ramped linearly from 0 to loss.physics.weight over this many epochs (0: off)
+    physics_warmup: 0
     batch_size: 256
     min_batches: 8
     # blocks: batches of whole blocks of `block_length` consecutive stamps, so a batch's t +/- dt

@@ -75,3 +75,27 @@ def test_block_batches_cover_every_row_once_per_epoch(small, collocation):
     assert not few.full and few.n == 4 and len(list(few.epoch())) == 4
     with pytest.raises(ValueError, match='batching mode'):
         Batches(prob, 100, seed=3, mode='shuffled')
+
+
+def test_data_only_batches_are_the_same_for_every_collocation(small):
+    """A data-only stage batches the training rows alone (physics=False): the same batches for
+    paper and dense collocation, epoch after epoch (what lets stage 1 be shared)."""
+    from contact_estimator.training.batches import Batches
+    from contact_estimator.training.objective import Problem
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    cfg = training_config('quick')
+    paper, dense = Problem(ds, 'data', cfg, 'paper'), Problem(ds, 'data', cfg, 'dense')
+    assert len(dense.coll) > len(dense.train)
+    for mode in ('random', 'blocks'):
+        a = Batches(paper, 100, seed=2, mode=mode, physics=False)
+        b = Batches(dense, 100, seed=2, mode=mode, physics=False)
+        for _ in range(2):
+            ea, eb = list(a.epoch()), list(b.epoch())
+            assert len(ea) == len(eb) == a.n
+            for (ta, ca), (tb, cb) in zip(ea, eb):
+                assert ca is ta and cb is tb
+                assert torch.equal(ta.t, tb.t) and torch.equal(ta.mi, tb.mi)
+    # a physics stage of dense collocation batches the collocation rows too
+    tr, co = next(iter(Batches(dense, 100, seed=2, physics=True).epoch()))
+    assert len(co) > len(tr)

@@ -84,3 +84,30 @@ def test_minibatch_training_deterministic_and_covers_dense_collocation(small):
         'stage1': {'epochs': 4}, 'stage2': {'epochs': 3}, 'stage3': {'max_iter': 3}}}),
         seed=5, collocation='dense', progress=False)
     assert full.history['stage1']['loss'] != a.history['stage1']['loss']
+
+
+def test_device_argument(small):
+    """device='cpu' (explicit, or a torch.device) is the default path, bit for bit; 'cuda' without
+    a GPU is refused before any training; with a GPU the model trains there and comes back on the
+    CPU with about the CPU's numbers."""
+    import torch
+    data, dcfg = small
+    ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    cfg = training_config('quick', overrides={'schedule': {'stage1': {'epochs': 8},
+                                                           'stage2': {'epochs': 4},
+                                                           'stage3': {'max_iter': 4}}})
+    t = np.linspace(0.0, 2.0, 21)
+    ref = train_model(ds, 'pinn', cfg, seed=0, progress=False)
+    for device in ('cpu', torch.device('cpu')):
+        m = train_model(ds, 'pinn', cfg, seed=0, progress=False, device=device)
+        np.testing.assert_array_equal(m.predict('material_1', t).state(),
+                                      ref.predict('material_1', t).state())
+        assert m.history['device'] == 'cpu'
+    if not torch.cuda.is_available():
+        with pytest.raises(ValueError, match=r'torch.cuda.is_available\(\) is False'):
+            train_model(ds, 'pinn', cfg, seed=0, progress=False, device='cuda')
+        return
+    gpu = train_model(ds, 'pinn', cfg, seed=0, progress=False, device='cuda')
+    assert all(p.device.type == 'cpu' for p in gpu.net.parameters())
+    a, b = gpu.predict('material_1', t).state(), ref.predict('material_1', t).state()
+    np.testing.assert_allclose(a, b, atol=1e-2 * float(np.abs(b).max()))

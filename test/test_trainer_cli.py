@@ -48,7 +48,7 @@ def test_bag_train_save_load_identical_and_cli(small, tmp_path):
     # the CLI on the same bag, condition and seed trains the bit-identical model (deterministic)
     out = tmp_path / 'cli.pt'
     argv = ['--bag', str(bag), '--preset', 'quick', '--method', 'pinn_penalty', '--density', 'sparse',
-            '--scope', 'interp', '--seed', '3', '--out', str(out), '--no-progress',
+            '--scope', 'interp', '--seed', '3', '--out', str(out), '--no-progress', '--device', 'cpu',
             '--set', 'schedule.stage1.epochs=30', '--set', 'schedule.stage2.epochs=20',
             '--set', 'schedule.stage3.max_iter=10']
     if dcfg['time']['t_end'] != load_config('dataset')['time']['t_end']:
@@ -83,6 +83,12 @@ def test_cli_bad_input(tmp_path, real_bags_dir, capsys):
     assert 'error' in err and 'contact' in err
     assert trainer_main(['--synthetic', '--set', 'oops'] + base) == 2
     assert 'KEY=VALUE' in capsys.readouterr().err
+    import torch
+    if not torch.cuda.is_available():       # --device cuda without a GPU: refused, nothing written
+        assert trainer_main(['--synthetic', '--device', 'cuda'] + base) == 2
+        assert 'torch.cuda.is_available() is False' in capsys.readouterr().err
+    assert trainer_main(['--synthetic', '--device', 'tpu'] + base) == 2
+    assert "device must be 'cpu' or 'cuda" in capsys.readouterr().err
     with pytest.raises(SystemExit):
         trainer_main(['--synthetic', '--method', 'nope', '--out', 'x.pt'])
     from contact_estimator.training.cli import strip_ros_args

@@ -4,7 +4,8 @@
     Prediction(delta, v, z, f_n, f_t, margin, admissible)
 numpy float32 (admissible: bool), batched over t; a scalar t gives 0-d arrays. F_n = k delta,
 F_t = sigma0 z with the material's k, sigma0; margin = mu |F_n| - |F_t|;
-admissible = |F_t| <= mu |F_n| + 0.01 N. Inference runs on CPU without autograd: by default through
+admissible = |F_t| <= mu |F_n| + 0.01 N (a 'pinn_hard' model satisfies |F_t| < mu |F_n| without
+the epsilon, at every t and for every descriptor: networks.cone_project). Inference runs on CPU without autograd: by default through
 a small numpy float32 path (same weights, same math as the torch net) with the per-material
 embedding, scales and first-layer term cached; `backend='torch'` runs the torch modules under
 torch.no_grad() instead.
@@ -28,7 +29,7 @@ import torch
 
 from contact_estimator import __version__
 from contact_estimator.config import config_hash
-from contact_estimator.models.networks import ContactNet
+from contact_estimator.models.networks import ContactNet, cone_project
 from contact_estimator.models.recovery import ude_recovery
 from contact_estimator.physics.lugre import CONE_EPSILON
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material, lookup
@@ -155,7 +156,8 @@ class ContactModel:
         return _descriptor(material)
 
     def _terms(self, material):
-        """Cached (descriptor, embedding (D,), scale (3,), first-layer pre-activation (H,))."""
+        """Cached (descriptor, embedding (D,), scale (3,), first-layer pre-activation (H,),
+        cone factor (1 - margin) mu k / sigma0)."""
         try:
             hit = self._cache.get(material)
         except TypeError:          # unhashable (a dict descriptor): key by its values
@@ -169,11 +171,12 @@ class ContactModel:
             with torch.no_grad():
                 desc = torch.tensor(d, dtype=torch.float32).reshape(1, 4)
                 e, scale = self.net.material_terms(desc)
+                cone = self.net.cone_factor(desc).numpy().astype(np.float32)[0]
             self._prepare_numpy()
             w1, b1, _ = self._np['state'][0]
             e_np = e.numpy()[0].astype(np.float32)
             pre = (e_np @ w1[:len(e_np)] + b1).astype(np.float32)
-            hit = (d.astype(np.float32), e_np, scale.numpy()[0].astype(np.float32), pre)
+            hit = (d.astype(np.float32), e_np, scale.numpy()[0].astype(np.float32), pre, cone)
             if len(self._cache) > 1024:
                 self._cache.clear()
             self._cache[key] = hit
@@ -198,7 +201,16 @@ class ContactModel:
         tt = np.float32(t)
         wt = npd['omegas'] * tt
         phi = np.concatenate(((tt / npd['t_scale'],), np.sin(wt), np.cos(wt)))
-        return _numpy_state_net(npd, phi, terms[3], terms[2]).astype(np.float32, copy=False)
+        state = _numpy_state_net(npd, phi, terms[3], terms[2]).astype(np.float32, copy=False)
+        return self._cone(state, terms[4])
+
+    def _cone(self, state, cone):
+        """The hard friction cone of a 'pinn_hard' net on numpy states (..., 3)."""
+        if not self.net.hard_cone:
+            return state
+        state = state.copy()
+        state[..., 2] = cone_project(state[..., 0], state[..., 2], cone)
+        return state
 
     def _state(self, terms, t, backend):
         if backend == 'numpy' and isinstance(t, (float, int, np.floating)):
@@ -207,18 +219,19 @@ class ContactModel:
         t_arr = np.asarray(t, dtype=np.float32).reshape(-1)
         if not np.all(np.isfinite(t_arr)):
             raise ValueError('predict: t holds NaN/Inf')
-        _d, e, scale, pre = terms
+        _d, e, scale, pre, cone = terms
         if backend == 'numpy':
             npd = self._np
             wt = t_arr[:, None] * npd['omegas']
             phi = np.concatenate([t_arr[:, None] / npd['t_scale'], np.sin(wt), np.cos(wt)], axis=1)
-            state = _numpy_state_net(npd, phi, pre, scale)
+            state = self._cone(_numpy_state_net(npd, phi, pre, scale).astype(np.float32), cone)
         elif backend == 'torch':
             with torch.no_grad():
                 tt = torch.from_numpy(t_arr)
                 e_rows = torch.from_numpy(e).expand(len(t_arr), -1)
                 s_rows = torch.from_numpy(scale).expand(len(t_arr), -1)
-                state = self.net.forward_rows(e_rows, s_rows, tt).numpy()
+                c_rows = torch.full((len(t_arr),), float(cone))
+                state = self.net.forward_rows(e_rows, s_rows, tt, c_rows).numpy()
         else:
             raise ValueError(f"backend must be 'numpy' or 'torch', got {backend!r}")
         state = state.astype(np.float32, copy=False)
@@ -336,7 +349,7 @@ class ContactModel:
             raise ValueError(f'{source}: checkpoint config differs from the expected config: '
                              + '; '.join(diffs[:8]) + (f' (+{len(diffs) - 8} more)' if len(diffs) > 8 else ''))
         method = ckpt['method']
-        net = ContactNet(cfg['architecture'], ude=(method == 'ude'))
+        net = ContactNet(cfg['architecture'], ude=(method == 'ude'), hard_cone=(method == 'pinn_hard'))
         try:
             net.load_state_dict(ckpt['state_dict'], strict=True)
         except RuntimeError as exc:

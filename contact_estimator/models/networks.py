@@ -18,10 +18,17 @@
   model started at z = 0 (z_factor 1.2 keeps the tanh out of saturation in the sliding regime).
 - `UDEDamping`: g_theta(v, e) = v * s * softplus(h_theta(e)), s = exp(log_s0) learnable,
   h: 32-16-1 (swish, swish, linear). Linear in v by construction.
+- Hard friction cone (method 'pinn_hard', `ContactNet.hard_cone`): the bristle state is mapped onto
+  the cone by construction, z = c tanh(z_raw / c) with c = (1 - cone_margin) mu k |delta| / sigma0
+  (`cone_project`), so |F_t| = sigma0 |z| < (1 - cone_margin) mu |F_n| <= mu |F_n| at every t and
+  for every descriptor; z ~ z_raw well inside the cone (|z_raw| << c), so a trained unconstrained
+  net keeps its fit there. cone_margin (architecture.output.cone_margin) is a relative safety
+  margin far above float32 rounding (~1e-7), so the float32 forces satisfy the cone exactly.
 """
 import math
 from typing import Sequence
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -142,11 +149,30 @@ class UDEDamping(nn.Module):
         return v * self.coefficient(e)
 
 
-class ContactNet(nn.Module):
-    """Embedding + scaling + time encoding + state net (+ UDE g for method 'ude')."""
+CONE_TINY = 1e-30          # cone bound c below this (|delta| ~ 0): z = 0 exactly (no 0/0)
 
-    def __init__(self, arch: dict, ude: bool = False):
+
+def cone_project(delta, z_raw, cone_rows):
+    """z = c tanh(z_raw / c), c = cone_rows * |delta| (cone_rows = (1 - margin) mu k / sigma0):
+    |z| < c, so |sigma0 z| < mu |k delta|. Works on torch tensors and numpy arrays."""
+    if isinstance(delta, torch.Tensor):
+        c = cone_rows * delta.abs()
+        ok = c > CONE_TINY
+        safe = torch.where(ok, c, torch.ones_like(c))
+        return torch.where(ok, c * torch.tanh(z_raw / safe), torch.zeros_like(c))
+    c = (cone_rows * np.abs(delta)).astype(np.float32)
+    ok = c > CONE_TINY
+    safe = np.where(ok, c, np.float32(1.0))
+    return np.where(ok, c * np.tanh(z_raw / safe), np.float32(0.0)).astype(np.float32)
+
+
+class ContactNet(nn.Module):
+    """Embedding + scaling + time encoding + state net (+ UDE g for method 'ude', + the hard
+    friction cone for method 'pinn_hard')."""
+
+    def __init__(self, arch: dict, ude: bool = False, hard_cone: bool = False):
         super().__init__()
+        self._arch = arch
         emb = arch.get('embedding', {})
         sc = arch.get('scaling', {})
         st = arch.get('state', {})
@@ -170,11 +196,25 @@ class ContactNet(nn.Module):
         # k_ref = geometric mean k of the training materials (set before training)
         self.stiffness_power = float(out.get('stiffness_power', 0.0))
         self.register_buffer('k_ref', torch.tensor(1.0))
+        self.cone_margin = float(out.get('cone_margin', 1e-3))
+        if not 0.0 < self.cone_margin < 1.0:
+            raise ValueError(f'architecture.output.cone_margin must be in (0, 1), got {self.cone_margin}')
+        self.hard_cone = bool(hard_cone)
         self.g = None
         if ude:
-            u = arch.get('ude', {})
-            self.g = UDEDamping(dim, tuple(u.get('hidden', (32, 16))),
-                                math.log(float(u.get('s0', 100.0))))
+            self.attach_ude()
+
+    def attach_ude(self) -> 'ContactNet':
+        """Add the UDE damping g_theta (initialised from the torch RNG as it stands)."""
+        u = self._arch.get('ude', {})
+        self.g = UDEDamping(self.embedding.dim, tuple(u.get('hidden', (32, 16))),
+                            math.log(float(u.get('s0', 100.0))))
+        return self
+
+    def cone_factor(self, descriptors):
+        """(1 - cone_margin) mu k / sigma0 per material (M,) of descriptors (M, 4)."""
+        d = descriptors
+        return (1.0 - self.cone_margin) * d[:, 2] * d[:, 0] / d[:, 1]
 
     def material_terms(self, descriptors):
         """Per-material embedding (M, D) and physical output scales (M, 3) for descriptors (M, 4)."""
@@ -185,6 +225,13 @@ class ContactNet(nn.Module):
         scale = torch.cat([s, self.z_factor * descriptors[:, 3:4]], dim=1)   # z scaled by v_s
         return e, scale
 
-    def forward_rows(self, e_rows, scale_rows, t):
-        """State (N, 3) at times t (N,) for rows with embeddings e_rows (N, D), scales (N, 3)."""
-        return self.state(e_rows, self.time(t)) * scale_rows
+    def forward_rows(self, e_rows, scale_rows, t, cone_rows=None):
+        """State (N, 3) at times t (N,) for rows with embeddings e_rows (N, D), scales (N, 3);
+        a hard-cone net needs cone_rows (N,) = cone_factor of each row's material."""
+        y = self.state(e_rows, self.time(t)) * scale_rows
+        if not self.hard_cone:
+            return y
+        if cone_rows is None:
+            raise ValueError('forward_rows: a hard-cone net needs cone_rows (cone_factor per row)')
+        z = cone_project(y[:, 0], y[:, 2], cone_rows)
+        return torch.cat([y[:, :2], z[:, None]], dim=1)

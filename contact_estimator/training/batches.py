@@ -24,17 +24,22 @@ def time_ticks(t, quantum: float = TIME_QUANTUM) -> Optional[torch.Tensor]:
 class Rows:
     """Samples as float32 tensors (+ integer time ticks when the stamps are on the tick grid)."""
 
-    def __init__(self, s: Samples):
-        self.mi = torch.as_tensor(np.asarray(s.material_index), dtype=torch.long)
-        self.t = torch.as_tensor(np.asarray(s.t), dtype=torch.float32)
-        self.y = torch.as_tensor(np.asarray(s.y), dtype=torch.float32)
-        self.f_ext = torch.as_tensor(np.asarray(s.f_ext), dtype=torch.float32)
-        self.tick = time_ticks(s.t)
+    def __init__(self, s: Samples, device=None):
+        def tensor(values, dtype):
+            return torch.as_tensor(np.asarray(values), dtype=dtype, device=device)
+        self.mi = tensor(s.material_index, torch.long)
+        self.t = tensor(s.t, torch.float32)
+        self.y = tensor(s.y, torch.float32)
+        self.f_ext = tensor(s.f_ext, torch.float32)
+        tick = time_ticks(s.t)
+        self.tick = None if tick is None else tick.to(device)
 
     def __len__(self):
         return len(self.t)
 
     def take(self, idx) -> 'Rows':
+        if isinstance(idx, torch.Tensor):
+            idx = idx.to(self.t.device)
         out = Rows.__new__(Rows)
         out.mi, out.t, out.y, out.f_ext = self.mi[idx], self.t[idx], self.y[idx], self.f_ext[idx]
         out.tick = None if self.tick is None else self.tick[idx]
@@ -76,7 +81,7 @@ class StencilPlan:
         keys = mi * span + (tick - lo)
         uniq, inverse = torch.unique(keys, sorted=True, return_inverse=True)
         u_mi = uniq // span
-        u_t = ((uniq % span + lo).double() * quantum).float()
+        u_t = ((uniq % span + lo).double() * quantum).float()   # float64 exists on cpu and cuda
         return cls(u_mi, u_t, inverse, len(coll))
 
     @property
@@ -96,10 +101,14 @@ class Batches:
       are cut from the collocation rows and each batch's training rows are those at its collocation
       points. A block's neighbouring stamps are mostly in the block, so the stencil plan evaluates
       about (L + 2) / L points per row instead of 3 (the same rows per epoch, fewer net evaluations).
+    physics=False (a data-only stage): only the training rows are batched (each batch is
+      (rows, rows)), so a data-only stage draws the same batches whatever the collocation: stage 1
+      is the same for every method and collocation of one (dataset, seed) and can be shared
+      (trainer.train_stage1). Indices are drawn on the CPU (one generator for every device).
     """
 
     def __init__(self, prob, batch_size, seed: int, min_batches: int = 1,
-                 mode: str = 'random', block_length: int = 8):
+                 mode: str = 'random', block_length: int = 8, physics: bool = True):
         if mode not in ('random', 'blocks'):
             raise ValueError(f"batching mode must be 'random' or 'blocks', got {mode!r}")
         self.p = prob
@@ -111,8 +120,9 @@ class Batches:
         self.gen = torch.Generator().manual_seed(int(seed) + 1_000_003)
         self.mode = mode
         self.block_length = max(1, int(block_length))
+        self.train_only = bool(prob.coll_is_train or not physics)
         self._coll_of_train = None
-        if mode == 'blocks' and not prob.coll_is_train:
+        if mode == 'blocks' and not self.train_only:
             self._coll_of_train = self._locate(prob.train, prob.coll)
             if self._coll_of_train is None:
                 self.mode = 'random'        # training rows not among the collocation points
@@ -122,10 +132,11 @@ class Batches:
         """Index of each training row among the collocation rows (same material and tick)."""
         if train.tick is None or coll.tick is None:
             return None
-        span = int(max(int(train.tick.max()), int(coll.tick.max()))) + 1
-        ck = coll.mi * span + coll.tick
+        t_tick, c_tick = train.tick.cpu(), coll.tick.cpu()
+        span = int(max(int(t_tick.max()), int(c_tick.max()))) + 1
+        ck = coll.mi.cpu() * span + c_tick
         order = torch.argsort(ck)
-        tk = train.mi * span + train.tick
+        tk = train.mi.cpu() * span + t_tick
         pos = torch.searchsorted(ck[order], tk).clamp(max=len(ck) - 1)
         idx = order[pos]
         if not torch.equal(ck[idx], tk):
@@ -134,7 +145,7 @@ class Batches:
 
     def _block_chunks(self, rows: 'Rows'):
         """Row indices of n batches of whole blocks (rows sorted by material, time)."""
-        order = torch.argsort(rows.mi.double() * 1e6 + rows.t.double(), stable=True)
+        order = torch.argsort(rows.mi.cpu().double() * 1e6 + rows.t.cpu().double(), stable=True)
         blocks = order.split(self.block_length)
         perm = torch.randperm(len(blocks), generator=self.gen)
         per = int(math.ceil(len(blocks) / self.n))
@@ -147,7 +158,7 @@ class Batches:
             return
         p = self.p
         if self.mode == 'blocks':
-            if p.coll_is_train:
+            if self.train_only:
                 for idx in self._block_chunks(p.train):
                     rows = p.train.take(idx)
                     yield rows, rows
@@ -161,7 +172,7 @@ class Batches:
                 yield p.train.take(torch.nonzero(train_batch == b).flatten()), p.coll.take(cidx)
             return
         tr_chunks = torch.randperm(len(p.train), generator=self.gen).chunk(self.n)
-        if p.coll_is_train:
+        if self.train_only:
             for idx in tr_chunks:
                 rows = p.train.take(idx)
                 yield rows, rows

@@ -37,6 +37,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--collocation', choices=COLLOCATIONS, default=None,
                    help='physics collocation points (default: the config, "paper")')
     p.add_argument('--threads', type=int, default=None, help='torch threads (default: the config)')
+    p.add_argument('--device', default='cpu', metavar='cpu|cuda[:N]',
+                   help='torch device to train on (default %(default)s; the model is saved for CPU)')
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                    help='override a training config entry, e.g. schedule.stage1.epochs=50 '
                         '(VALUE parsed as YAML; repeatable)')
@@ -95,7 +97,9 @@ def _run(args) -> int:
     from contact_estimator.data.protocol import build_dataset
     from contact_estimator.data.synthetic import synthetic_contact_data
     from contact_estimator.training.config import training_config
+    from contact_estimator.training.stages import resolve_device
     from contact_estimator.training.trainer import train_model
+    resolve_device(args.device)                 # refuse a bad --device before reading any data
     if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
     dataset_cfg = load_config('dataset', args.dataset_config)
@@ -124,7 +128,7 @@ def _run(args) -> int:
                  len(dataset.materials), len(dataset.train), len(dataset.val), len(dataset.test),
                  time.perf_counter() - t0)
     model = train_model(dataset, args.method, cfg, seed=args.seed, collocation=collocation,
-                        progress=not args.no_progress)
+                        progress=not args.no_progress, device=args.device)
     provenance.update(condition=dataset.condition, seed=args.seed, preset=args.preset,
                       collocation=collocation, command='contact-estimator train')
     out = model.save(args.out, provenance=provenance)

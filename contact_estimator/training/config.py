@@ -4,8 +4,10 @@ from typing import Optional, Union
 
 from contact_estimator.config import load_config
 
-METHODS = ('data', 'pinn', 'pinn_penalty', 'ude')
-PHYSICS_METHODS = ('pinn', 'pinn_penalty', 'ude')
+METHODS = ('data', 'pinn', 'pinn_penalty', 'pinn_hard', 'ude')
+PHYSICS_METHODS = ('pinn', 'pinn_penalty', 'pinn_hard', 'ude')
+# methods whose friction cone holds by construction (networks.cone_project), not by a penalty
+HARD_CONE_METHODS = ('pinn_hard',)
 COLLOCATIONS = ('paper', 'dense')
 # 'paper' is config/training.yaml itself; every other preset is the variant config/training.<name>.yaml
 PRESETS = ('paper', 'demo', 'quick')

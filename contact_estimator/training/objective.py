@@ -19,22 +19,27 @@ from contact_estimator.training.config import COLLOCATIONS
 class Problem:
     """Everything the losses need: material tensors, train/val/collocation rows, loss scales."""
 
-    def __init__(self, dataset: Dataset, method: str, cfg: dict, collocation: str):
+    def __init__(self, dataset: Dataset, method: str, cfg: dict, collocation: str,
+                 device: torch.device = torch.device('cpu')):
         mats = dataset.materials
+        self.device = torch.device(device)
         self.n_materials = len(mats)
-        self.desc = torch.tensor(np.array([m.descriptor() for m in mats]), dtype=torch.float32)
-        self.k = torch.tensor([m.k for m in mats], dtype=torch.float32)
-        self.c_n = torch.tensor([m.c_n for m in mats], dtype=torch.float32)
-        self.sigma0 = torch.tensor([m.sigma0 for m in mats], dtype=torch.float32)
-        self.mu = torch.tensor([m.mu for m in mats], dtype=torch.float32)
-        self.v_s = torch.tensor([m.v_s for m in mats], dtype=torch.float32)
+
+        def tensor(values):
+            return torch.tensor(np.asarray(values), dtype=torch.float32, device=self.device)
+        self.desc = tensor(np.array([m.descriptor() for m in mats]))
+        self.k = tensor([m.k for m in mats])
+        self.c_n = tensor([m.c_n for m in mats])
+        self.sigma0 = tensor([m.sigma0 for m in mats])
+        self.mu = tensor([m.mu for m in mats])
+        self.v_s = tensor([m.v_s for m in mats])
         if len(dataset.train) == 0:
             raise ValueError('dataset has no training samples')
-        self.train = Rows(dataset.train)
-        self.val = Rows(dataset.val) if len(dataset.val) else None
+        self.train = Rows(dataset.train, self.device)
+        self.val = Rows(dataset.val, self.device) if len(dataset.val) else None
         self.train_mats = torch.unique(self.train.mi)
         # per-material, per-channel std of the training targets: the data-loss normalisation
-        scale = torch.ones(self.n_materials, 3)
+        scale = torch.ones(self.n_materials, 3, device=self.device)
         for m in self.train_mats.tolist():
             y = self.train.y[self.train.mi == m]
             s = y.std(dim=0, unbiased=False) if len(y) > 1 else y.abs().mean(dim=0)
@@ -51,7 +56,7 @@ class Problem:
             self.coll = self.train
             self.coll_is_train = True
         elif collocation == 'dense':
-            self.coll = Rows(dataset.collocation)
+            self.coll = Rows(dataset.collocation, self.device)
             self.coll_is_train = False
         else:
             raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
@@ -73,6 +78,8 @@ class Objective:
                         lambda_friction=float(pen.get('lambda_friction', 1.5)),
                         lambda_neg=float(pen.get('lambda_neg', 0.02)))
         self.phys_weight = float(loss.get('physics', {}).get('weight', 1.0))
+        # multiplier of the physics weight set by the stage (warm-up ramp 0 -> 1; 1 = off)
+        self.phys_ramp = 1.0
         # evaluate each (material, time) point of a physics batch once (see StencilPlan)
         self.dedup = bool(cfg.get('runtime', {}).get('stencil_dedup', True))
         self._full_plan = None
@@ -102,6 +109,17 @@ class Objective:
         iu = torch.triu_indices(len(e), len(e), offset=1)
         return torch.relu(self.con_margin - d[iu[0], iu[1]]).pow(2).mean()
 
+    def material_terms(self):
+        """Per-material embedding (M, D), output scales (M, 3) and cone factor (M,)."""
+        e_all, scale_all = self.net.material_terms(self.p.desc)
+        return e_all, scale_all, self.net.cone_factor(self.p.desc)
+
+    def predict(self, terms, mi, t):
+        """The state (N, 3) of rows (material index mi, time t); counts the evaluations."""
+        e_all, scale_all, cone_all = terms
+        self.n_evals += len(t)
+        return self.net.forward_rows(e_all[mi], scale_all[mi], t, cone_all[mi])
+
     def data_loss(self, pred, rows: Rows):
         if len(rows) == 0:                 # a collocation-only batch (dense collocation, blocks)
             return pred.sum() * 0.0
@@ -111,33 +129,24 @@ class Objective:
               batch=None) -> Dict[str, torch.Tensor]:
         """Loss terms on the full data, or on `batch` = (train rows, collocation rows)."""
         p, net = self.p, self.net
-        e_all, scale_all = net.material_terms(p.desc)
+        mt = self.material_terms()
+        e_all, scale_all = mt[0], mt[1]
         out = {'contrastive': self.contrastive(e_all)}
         tr, c = (p.train, p.coll) if batch is None else batch
         if not physics:
-            pred = net.forward_rows(e_all[tr.mi], scale_all[tr.mi], tr.t)
-            self.n_evals += len(tr)
-            out['data'] = self.data_loss(pred, tr)
+            out['data'] = self.data_loss(self.predict(mt, tr.mi, tr.t), tr)
             out['total'] = out['data'] + self.con_weight * out['contrastive']
             return out
         n = len(c)
         plan = self.plan(tr, c, full=batch is None)
         if plan is not None:
-            y_unique = net.forward_rows(e_all[plan.mi], scale_all[plan.mi], plan.t)
-            y_all = y_unique[plan.index]
-            self.n_evals += plan.n_points
+            y_all = self.predict(mt, plan.mi, plan.t)[plan.index]
         else:
-            mi3 = c.mi.repeat(3)
-            t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
-            parts = [t3]
+            mi_all = c.mi.repeat(3)
+            t_all = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
             if not p.coll_is_train:
-                parts.append(tr.t)
-                mi_all = torch.cat([mi3, tr.mi])
-            else:
-                mi_all = mi3
-            t_all = torch.cat(parts)
-            y_all = net.forward_rows(e_all[mi_all], scale_all[mi_all], t_all)
-            self.n_evals += len(t_all)
+                mi_all, t_all = torch.cat([mi_all, tr.mi]), torch.cat([t_all, tr.t])
+            y_all = self.predict(mt, mi_all, t_all)
         s_minus, s_0, s_plus = y_all[:n], y_all[n:2 * n], y_all[2 * n:3 * n]
         pred_train = s_0 if p.coll_is_train else y_all[3 * n:]
         out['data'] = self.data_loss(pred_train, tr)
@@ -158,7 +167,7 @@ class Objective:
         total = out['data'] + self.con_weight * out['contrastive']
         for name in RESIDUAL_NAMES:
             out[name] = res[name].pow(2).mean()
-            total = total + self.phys_weight * w[name] * out[name]
+            total = total + self.phys_ramp * self.phys_weight * w[name] * out[name]
         if penalty:
             f_n = k * s_0[:, 0] / f_scale
             f_t = p.sigma0[c.mi] * s_0[:, 2] / f_scale
@@ -171,6 +180,8 @@ class Objective:
         if self.p.val is None:
             return None
         with torch.no_grad():
-            e_all, scale_all = self.net.material_terms(self.p.desc)
             v = self.p.val
-            return float(self.data_loss(self.net.forward_rows(e_all[v.mi], scale_all[v.mi], v.t), v))
+            n_evals = self.n_evals            # validation is not counted as training work
+            loss = float(self.data_loss(self.predict(self.material_terms(), v.mi, v.t), v))
+            self.n_evals = n_evals
+            return loss

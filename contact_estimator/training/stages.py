@@ -2,6 +2,7 @@
 import copy
 import logging
 import math
+import os
 import time
 from contextlib import contextmanager
 
@@ -32,6 +33,26 @@ def torch_runtime(cfg: dict, seed: int):
         torch.use_deterministic_algorithms(old_det)
 
 
+def resolve_device(device) -> torch.device:
+    """torch.device of a `device` argument ('cpu', 'cuda', 'cuda:N' or a torch.device); a clear
+    ValueError for anything else, and for CUDA when this torch has no usable GPU."""
+    try:
+        dev = torch.device(device if device is not None else 'cpu')
+    except (RuntimeError, TypeError) as exc:
+        raise ValueError(f"device must be 'cpu' or 'cuda[:N]', got {device!r}") from exc
+    if dev.type not in ('cpu', 'cuda'):
+        raise ValueError(f"device must be 'cpu' or 'cuda[:N]', got {device!r}")
+    if dev.type == 'cuda':
+        if not torch.cuda.is_available():
+            raise ValueError(f'device {device!r} requested but torch.cuda.is_available() is False '
+                             f'(torch {torch.__version__}); use --device cpu')
+        if dev.index is not None and dev.index >= torch.cuda.device_count():
+            raise ValueError(f'device {device!r}: only {torch.cuda.device_count()} CUDA device(s)')
+        # deterministic cuBLAS (torch.use_deterministic_algorithms); must be set before cuBLAS starts
+        os.environ.setdefault('CUBLAS_WORKSPACE_CONFIG', ':4096:8')
+    return dev
+
+
 def floats(d):
     return {k: float(v.detach()) if torch.is_tensor(v) else float(v) for k, v in d.items()}
 
@@ -59,6 +80,33 @@ def adamw(params, st: dict) -> torch.optim.AdamW:
     return torch.optim.AdamW(params, **kw)
 
 
+class EarlyStopping:
+    """Best-validation tracking of an Adam stage (best weights restored at the end).
+
+    An epoch improves when val < best * (1 - min_delta); the stage stops after `patience` epochs
+    without improvement, but never before epoch `min_epochs`. (patience 0/null: no early stopping
+    and no best-weight restore: the stage's last weights are kept.)
+    """
+
+    def __init__(self, st: dict):
+        self.patience = int(st.get('patience', 0) or 0)
+        self.min_epochs = int(st.get('min_epochs', 0) or 0)
+        self.min_delta = float(st.get('min_delta', 0.0) or 0.0)
+        self.best, self.best_state, self.best_epoch, self.bad = math.inf, None, -1, 0
+
+    def update(self, epoch: int, val: float, net) -> bool:
+        """Record epoch's val loss; True when the stage should stop."""
+        if val < self.best * (1.0 - self.min_delta):
+            self.best, self.best_epoch, self.bad = val, epoch, 0
+            self.best_state = copy.deepcopy(net.state_dict())
+        else:
+            if val < self.best:            # better, but not by min_delta: keep these weights
+                self.best, self.best_epoch = val, epoch
+                self.best_state = copy.deepcopy(net.state_dict())
+            self.bad += 1
+        return self.bad >= self.patience and epoch + 1 >= self.min_epochs
+
+
 def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool,
                 progress: bool, log_every: int, early_stopping: bool, seed: int = 0) -> dict:
     net = obj.net
@@ -70,16 +118,18 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
         return hist
     opt = adamw(params, st)
     clip = st.get('clip_value')
-    patience = int(st.get('patience', 0) or 0)
     batches = Batches(obj.p, st.get('batch_size'), seed, min_batches=st.get('min_batches', 1),
-                       mode=st.get('batching', 'random'), block_length=st.get('block_length', 8))
-    best, best_state, best_epoch, bad = math.inf, None, -1, 0
+                      mode=st.get('batching', 'random'), block_length=st.get('block_length', 8),
+                      physics=physics)
+    stopper = EarlyStopping(st) if early_stopping and int(st.get('patience', 0) or 0) > 0 else None
+    warmup = int(st.get('physics_warmup', 0) or 0) if physics else 0
     evals0 = obj.n_evals
     t0 = time.perf_counter()
     bar = progress_bar(epochs, name, progress)
     try:
         for epoch in range(epochs):
             sums, n_steps = {}, 0
+            obj.phys_ramp = min(1.0, (epoch + 1) / warmup) if warmup else 1.0
             for batch in batches.epoch():
                 n_steps += 1
                 opt.zero_grad(set_to_none=True)
@@ -112,20 +162,15 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
                     post['val'] = f'{val:.3g}'
                 bar.set_postfix(post, refresh=False)
             bar.update(1)
-            if early_stopping and val is not None and patience > 0:
-                if val < best:
-                    best, best_epoch, bad = val, epoch, 0
-                    best_state = copy.deepcopy(net.state_dict())
-                else:
-                    bad += 1
-                    if bad >= patience:
-                        hist['stopped_early'] = True
-                        break
+            if stopper is not None and val is not None and stopper.update(epoch, val, net):
+                hist['stopped_early'] = True
+                break
     finally:
         bar.close()
-    if best_state is not None:
-        net.load_state_dict(best_state)
-        hist['best_epoch'], hist['best_val'] = best_epoch, best
+        obj.phys_ramp = 1.0
+    if stopper is not None and stopper.best_state is not None:
+        net.load_state_dict(stopper.best_state)
+        hist['best_epoch'], hist['best_val'] = stopper.best_epoch, stopper.best
     hist['seconds'] = time.perf_counter() - t0
     hist['net_evaluations'] = obj.n_evals - evals0
     hist['final'] = floats({k: v for k, v in obj.terms(physics, penalty).items()}) if params else {}
@@ -216,16 +261,16 @@ def ude_g_stage(obj: Objective, st: dict, progress: bool, log_every: int) -> dic
     c = p.coll
     n = len(c)
     with torch.no_grad():
-        e_all, scale_all = net.material_terms(p.desc)
+        mt = obj.material_terms()
+        e_all, scale_all = mt[0], mt[1]
         t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
-        mi3 = c.mi.repeat(3)
-        y_all = net.forward_rows(e_all[mi3], scale_all[mi3], t3)
+        y_all = obj.predict(mt, c.mi.repeat(3), t3)
         s_minus, s_0, s_plus = y_all[:n], y_all[n:2 * n], y_all[2 * n:]
         k = p.k[c.mi]
         f_scale = k * scale_all[c.mi, 0]
         # R2 without the damping term: m dv/dt + k delta - F_ext
         _, r2_rest, _ = lugre_residuals(s_minus, s_0, s_plus, p.dt, k, None, p.v_s[c.mi], p.mass,
-                                        c.f_ext, damping=torch.zeros(n))
+                                        c.f_ext, damping=torch.zeros(n, device=p.device))
         e_rows = e_all[c.mi]
         v = s_0[:, 1]
     params = list(net.g.parameters())
