@@ -5,10 +5,10 @@
 numpy float32 (admissible: bool), batched over t; a scalar t gives 0-d arrays. F_n = k delta,
 F_t = sigma0 z with the material's k, sigma0; margin = mu |F_n| - |F_t|;
 admissible = |F_t| <= mu |F_n| + 0.01 N (a 'pinn_hard' model satisfies |F_t| < mu |F_n| without
-the epsilon, at every t and for every descriptor: networks.cone_project). Inference runs on CPU without autograd: by default through
-a small numpy float32 path (same weights, same math as the torch net) with the per-material
-embedding, scales and first-layer term cached; `backend='torch'` runs the torch modules under
-torch.no_grad() instead.
+the epsilon, at every t and for every descriptor: networks.cone_project). Inference runs on CPU
+without autograd: by default through a small numpy float32 path (same weights, same math as the
+torch net) with the per-material embedding, scales and first-layer term cached; `backend='torch'`
+runs the torch modules under torch.no_grad() instead.
 
 Checkpoints (`save`/`load`) hold weights, the full resolved training config and its hash, the
 material table with descriptors, the scalers, method, data provenance (e.g. bag path + sha256),
