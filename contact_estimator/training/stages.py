@@ -162,7 +162,8 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
                     post['val'] = f'{val:.3g}'
                 bar.set_postfix(post, refresh=False)
             bar.update(1)
-            if stopper is not None and val is not None and stopper.update(epoch, val, net):
+            if stopper is not None and val is not None and stopper.update(epoch, val, net) \
+                    and epoch + 1 < epochs:
                 hist['stopped_early'] = True
                 break
     finally:
