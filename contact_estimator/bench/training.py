@@ -1,12 +1,14 @@
 """Benchmark of model training and inference.
 
-quick=False: every method ('data', 'pinn', 'pinn_penalty', 'ude') trained with the full paper
-             schedule (config/training.yaml, base) on the full synthetic study data (10 materials,
-             dense, noise 0.01, interp, seed 0, paper collocation), one after another in this process.
+quick=False: every method ('data', 'pinn', 'pinn_penalty', 'pinn_hard', 'ude') trained with the
+             default schedule (config/training.yaml, base) on the full synthetic study data
+             (10 materials, dense, noise 0.01, interp, seed 0, paper collocation), one after
+             another in this process.
 quick=True : the `quick` preset on a 4-material, 2-second data set (a smoke run, not for reporting).
 Reported per model: wall time of the whole schedule and of each stage, epochs / L-BFGS iterations
-run and why L-BFGS stopped, converged residual weights, UDE c_n recovery; the baseline in the same
-run is the data-only model (ratio = model time / data-only time). Goal (issue 4): <= 30 s per model
+run and why L-BFGS stopped, converged residual weights, UDE c_n recovery, the share of test
+samples outside the friction cone (|F_t| > mu |F_n|, no epsilon); the baseline in the same run is
+the data-only model (ratio = model time / data-only time). Goal (issue 4): <= 30 s per model
 (wall). cpu_s (process CPU time) is reported next to wall_s: on a shared machine wall >> cpu
 shows the process was starved of cores, not slow.
 Inference: single-sample ContactModel.predict latency (numpy and torch backends; goal <= 50 us)
@@ -43,6 +45,18 @@ def _data(quick: bool):
 def _nmae(model, ds, samples, scales):
     err = state_nmae(model, ds.materials, samples, scales)
     return None if err is None else [round(float(x), 4) for x in err]
+
+
+def _outside_cone(model, ds) -> float:
+    """Share of test samples with |F_t| > mu |F_n| (strict, no epsilon)."""
+    n = bad = 0
+    for i, mat in enumerate(ds.materials):
+        sel = ds.test.material_index == i
+        if np.any(sel):
+            p = model.predict(mat, ds.test.t[sel])
+            bad += int(np.sum(np.abs(p.f_t) > mat.mu * np.abs(p.f_n)))
+            n += int(np.sum(sel))
+    return round(bad / max(n, 1), 5)
 
 
 def _latency_us(fn, n):
@@ -103,6 +117,7 @@ def run(quick: bool = False) -> dict:
                'net_evaluations': h['net_evaluations'],
                'val_loss': h.get('val_loss'), 'test_nmae': _nmae(model, ds, ds.test, scales),
                'zero_shot_nmae': _nmae(model, ds, ds.zero_shot, scales),
+               'test_outside_cone': _outside_cone(model, ds),
                'goal_met': wall <= GOAL_TRAIN_S}
         if 'residual_weights' in h:
             rec['residual_weights'] = {k: round(v, 4) for k, v in h['residual_weights'].items()}
