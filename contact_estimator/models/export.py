@@ -3,8 +3,9 @@
 
     contact-estimator export model.pt --onnx model.onnx [--torchscript model.ts]
 
-The exported graph is the same for every model kind (it calls only ContactNet.material_terms and
-ContactNet.forward_rows, the path ContactModel.predict takes):
+The exported graph is the same for every model kind (it calls only ContactNet.material_terms,
+ContactNet.forward_rows and, for the hard cone, ContactNet.cone_factor: the path ContactModel.predict
+takes):
   inputs   t           float32 [N]     time since contact onset [s]
            descriptor  float32 [N, 4]  material (k, sigma0, mu, v_s) of each row: an input, not baked
                                        in, so one file serves every material (zero-shot ones and a
@@ -63,7 +64,8 @@ class ExportedContactNet(nn.Module):
 
     def forward(self, t, descriptor):
         e, scale = self.net.material_terms(descriptor)
-        state = self.net.forward_rows(e, scale, t)
+        cone = self.net.cone_factor(descriptor) if self.net.hard_cone else None   # pinn_hard
+        state = self.net.forward_rows(e, scale, t, cone)
         f_n = descriptor[:, 0] * state[:, 0]
         f_t = descriptor[:, 1] * state[:, 2]
         margin = descriptor[:, 2] * torch.abs(f_n) - torch.abs(f_t)
