@@ -103,9 +103,10 @@ def test_replay_clock_rate_2_gives_the_same_estimates_as_rate_1(ros_env, tmp_pat
         # /clock is the bag's time: from its start, never backwards, not beyond its end.
         assert len(clock) > 10 and np.all(np.diff(clock) >= 0), rate
         assert src[0] <= clock[0] and clock[-1] <= src[-1] + 50_000_000, (rate, clock[0] - src[0], clock[-1] - src[-1])
-        # The recorder logs messages at their /clock time (the wall clock is years away).
+        # The recorder logs messages at their /clock time (the wall clock is years away). The bound
+        # is loose on purpose: on a loaded machine (load 24 on 2 cores) delivery lagged 0.34 s.
         lag = log_times[OUT] - stamps_of(wrench)
-        assert np.all(np.abs(lag) < 100_000_000), (rate, lag.min(), lag.max())
+        assert np.all(np.abs(lag) < 5_000_000_000), (rate, lag.min(), lag.max())
         # Diagnostics (once input came) are stamped in the bag's time, the input rate is the bag's
         # 100 Hz in simulated time (at rate 2 the wall-clock rate is 200 Hz).
         values = [diag_values(d) for d in diags]
