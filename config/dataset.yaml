@@ -6,6 +6,15 @@ physics:
   initial_state: [0.0, 0.0, 0.0]
   # Coulomb-cone violation is counted when |F_t| > mu*|F_n| + cone_epsilon [N].
   cone_epsilon: 0.01
+  # An effect the LuGre model lacks, subtracted from m dv/dt (default off: kind none), so that a
+  # learned residual has something to learn (physics/lugre.py Unmodelled; F_n stays k*delta):
+  #   quadratic:     F_extra = c2 v|v|, c2 = beta c_n k / (100 N * 2 pi rad/s)
+  #   hunt_crossley: F_extra = 1.5 alpha k max(delta, 0) v   (alpha [s/m])
+  # Variants: config/dataset.quadratic.yaml, config/dataset.hunt_crossley.yaml.
+  unmodelled:
+    kind: none
+    beta: 0.5
+    alpha: 0.2
 forcing:
   # F_ext(t) = offset + sum_i amplitude_i * sin(2*pi*frequency_i*t)   [N, Hz]
   offset: 150.0

@@ -2,10 +2,21 @@
 
 State y = (delta, v, z):
     d delta/dt = v
-    m dv/dt    = -c_n v - k delta + F_ext(t)
+    m dv/dt    = -c_n v - k delta + F_ext(t) [- F_extra(delta, v)]
     dz/dt      = v - |v| z / v_s
 Forces F_n = k delta, F_t = sigma0 z; Coulomb cone |F_t| <= mu |F_n|.
+
+F_extra is an optional effect that the LuGre model lacks (`Unmodelled`, dataset key
+physics.unmodelled; default off), so that a learned residual has something to learn:
+    quadratic      F_extra = c2 v|v|,  c2 = beta c_n k / (F_REF OMEGA_REF): at the velocity of a
+                   quasi-static 100 N, 1 Hz push (v = F_REF OMEGA_REF / k) the quadratic force is
+                   beta times the linear damping force c_n v;
+    hunt_crossley  F_extra = lambda max(delta, 0) v,  lambda = 1.5 alpha k (the dissipative term
+                   of Hunt & Crossley 1975; max() keeps it dissipative when delta < 0).
+F_n stays the elastic k delta in every variant (the quantity raw k delta_meas and the observers
+estimate).
 """
+import math
 from dataclasses import dataclass, field
 from typing import List, Sequence
 
@@ -18,6 +29,54 @@ from contact_estimator.physics.ode_solver import Solution, solve_tsit5
 STATE_NAMES = ('delta', 'v', 'z')
 # Coulomb-cone violation tolerance [N]: |F_t| > mu |F_n| + epsilon (the paper's rule); data carry their own
 CONE_EPSILON = 0.01
+# Scales of the dimensionless parametrisations (unmodelled effects, dynamics models): force [N]
+# and push frequency [rad/s] of a quasi-static 100 N, 1 Hz push.
+F_REF = 100.0
+OMEGA_REF = 2.0 * math.pi
+UNMODELLED_KINDS = ('none', 'quadratic', 'hunt_crossley')
+
+
+@dataclass(frozen=True)
+class Unmodelled:
+    """An effect the LuGre model lacks, subtracted from m dv/dt (see the module docstring)."""
+    kind: str = 'none'
+    beta: float = 0.5      # quadratic: c2 = beta c_n k / (F_REF OMEGA_REF)
+    alpha: float = 0.2     # hunt_crossley: lambda = 1.5 alpha k [s/m]
+
+    def __post_init__(self):
+        if self.kind not in UNMODELLED_KINDS:
+            raise ValueError(f'physics.unmodelled.kind must be one of {UNMODELLED_KINDS}, '
+                             f'got {self.kind!r}')
+        for name in ('beta', 'alpha'):
+            value = float(getattr(self, name))
+            if not math.isfinite(value) or value < 0:
+                raise ValueError(f'physics.unmodelled.{name} must be finite and >= 0, got {value}')
+
+    @classmethod
+    def from_config(cls, cfg) -> 'Unmodelled':
+        cfg = cfg or {}
+        return cls(str(cfg.get('kind', 'none')), float(cfg.get('beta', 0.5)),
+                   float(cfg.get('alpha', 0.2)))
+
+    def coefficient(self, k, c_n):
+        """c2 [N s^2/m^2] (quadratic) or lambda [N s/m^2] (hunt_crossley) per material; 0 if off."""
+        k, c_n = np.asarray(k, dtype=np.float64), np.asarray(c_n, dtype=np.float64)
+        if self.kind == 'quadratic':
+            return self.beta * c_n * k / (F_REF * OMEGA_REF)
+        if self.kind == 'hunt_crossley':
+            return 1.5 * self.alpha * k
+        return np.zeros(np.broadcast(k, c_n).shape)
+
+    def force(self, coefficient, delta, v):
+        """F_extra(delta, v) [N] for the per-material `coefficient`."""
+        if self.kind == 'quadratic':
+            return coefficient * v * np.abs(v)
+        if self.kind == 'hunt_crossley':
+            return coefficient * np.maximum(delta, 0.0) * v
+        return 0.0 * v
+
+    def to_dict(self) -> dict:
+        return {'kind': self.kind, 'beta': float(self.beta), 'alpha': float(self.alpha)}
 
 
 @dataclass(frozen=True)
@@ -32,6 +91,7 @@ class PhysicsConfig:
     max_steps: int = 200000
     initial_state: tuple = (0.0, 0.0, 0.0)
     cone_epsilon: float = CONE_EPSILON
+    unmodelled: Unmodelled = field(default_factory=Unmodelled)
 
     @classmethod
     def from_config(cls, cfg: dict) -> 'PhysicsConfig':
@@ -46,7 +106,8 @@ class PhysicsConfig:
                    atol=float(solver.get('atol', 1e-8)),
                    max_steps=int(solver.get('max_steps', 200000)),
                    initial_state=tuple(float(x) for x in phys.get('initial_state', (0, 0, 0))),
-                   cone_epsilon=float(phys.get('cone_epsilon', CONE_EPSILON)))
+                   cone_epsilon=float(phys.get('cone_epsilon', CONE_EPSILON)),
+                   unmodelled=Unmodelled.from_config(phys.get('unmodelled')))
 
     def time_grid(self) -> np.ndarray:
         n = int(round((self.t_end - self.t_start) / self.dt)) + 1
@@ -59,11 +120,15 @@ def material_arrays(materials: Sequence[Material]):
                  for key in PARAMETER_KEYS)
 
 
-def lugre_rhs(t, y, k, c_n, v_s, mass, forcing):
-    """Right-hand side for a batch y of shape (batch, 3); parameters broadcast over the batch."""
+def lugre_rhs(t, y, k, c_n, v_s, mass, forcing, unmodelled: Unmodelled = None, coefficient=0.0):
+    """Right-hand side for a batch y of shape (batch, 3); parameters broadcast over the batch.
+    `unmodelled` (with its per-row `coefficient`) subtracts F_extra from m dv/dt."""
     delta, v, z = y[..., 0], y[..., 1], y[..., 2]
     f_ext = forcing(t)
-    return np.stack([v, (-c_n * v - k * delta + f_ext) / mass, v - np.abs(v) * z / v_s], axis=-1)
+    acc = -c_n * v - k * delta + f_ext
+    if unmodelled is not None and unmodelled.kind != 'none':
+        acc = acc - unmodelled.force(coefficient, delta, v)
+    return np.stack([v, acc / mass, v - np.abs(v) * z / v_s], axis=-1)
 
 
 def contact_forces(state, k, sigma0):
@@ -122,14 +187,16 @@ class Trajectories:
 
 
 def simulate(materials: Sequence[Material], cfg: PhysicsConfig, t_eval=None) -> Trajectories:
-    """Integrate all materials at once (batched adaptive Tsit5, float64)."""
+    """Integrate all materials at once (batched adaptive Tsit5, float64); cfg.unmodelled adds its
+    effect to every material (default off)."""
     materials = list(materials)
     t = cfg.time_grid() if t_eval is None else np.asarray(t_eval, dtype=np.float64)
     k, c_n, sigma0, _mu, v_s = material_arrays(materials)
     y0 = np.tile(np.asarray(cfg.initial_state, dtype=np.float64), (len(materials), 1))
+    extra = cfg.unmodelled.coefficient(k, c_n)
 
     def rhs(tt, y):
-        return lugre_rhs(tt, y, k, c_n, v_s, cfg.mass, cfg.forcing)
+        return lugre_rhs(tt, y, k, c_n, v_s, cfg.mass, cfg.forcing, cfg.unmodelled, extra)
 
     sol = solve_tsit5(rhs, y0, t, rtol=cfg.rtol, atol=cfg.atol, max_steps=cfg.max_steps)
     if not sol.success:
