@@ -1,0 +1,62 @@
+"""Pieces of the observer's discretisation: the causal reconstruction of F_ext between two force
+samples and the exact z step (python floats)."""
+import math
+
+
+def z_step(z0: float, v: float, h: float, v_s: float):
+    """Exact z after h for constant v: z0 e^-x + v h (1 - e^-x) / x, x = |v| h / v_s.
+    Returns (z1, dz1/dz0, dz1/dv); unconditionally stable for any v / v_s."""
+    x = abs(v) * h / v_s
+    if x < 1e-8:
+        e, phi = 1.0 - x, 1.0 - 0.5 * x
+    else:
+        e, phi = math.exp(-x), -math.expm1(-x) / x
+    sv = 1.0 if v > 0 else (-1.0 if v < 0 else 0.0)
+    return z0 * e + v * h * phi, e, h * e * (1.0 - z0 * sv / v_s)
+
+
+FORCE_INTERP = ('cubic', 'quadratic', 'linear')
+
+
+class ForceInterpolator:
+    """F_ext at the midpoint of the interval between the last two force samples (None: linear),
+    from the current and past samples only.
+
+    'cubic' (default): the cubic through the last four samples (uniform dt; the parabola through
+    three otherwise), midpoint error ~0.04 dt^4 |F''''|; 'quadratic': the parabola through three
+    (~0.06 dt^3 |F'''|: at 3 Hz and 100 N a force error of ~0.04 N, of the order of the velocity
+    noise on stiff materials, which biased c by 1-2 % in the prototype); 'linear' (dt^2/8 |F''|).
+    With 'cubic' and 'quadratic' a kink detector falls back to linear when one of two consecutive
+    second differences is below 5 % of the other (a straight segment next to a corner: a step or
+    ramp corner on the sample grid, where a polynomial would overshoot), which is exact for
+    piecewise-linear commands on the grid. A force transient faster than the force topic cannot be
+    reconstructed by any causal rule (record applied_force faster, or band-limit onsets)."""
+
+    def __init__(self, mode: str = 'cubic'):
+        if mode not in FORCE_INTERP:
+            raise ValueError(f'force_interp must be one of {FORCE_INTERP}, got {mode!r}')
+        self.mode = mode
+        self.reset()
+
+    def reset(self):
+        self.f, self.dts, self.d_prev = [], [], None
+
+    def mid(self, dt: float, f_prev: float, f_now: float):
+        if self.mode == 'linear':
+            return None
+        fm = None
+        if self.f:
+            dtp, fpp = self.dts[-1], self.f[-1]
+            d = 2.0 * ((f_now - f_prev) / dt - (f_prev - fpp) / dtp) / (dt + dtp)
+            dp = self.d_prev
+            big = max(abs(d), abs(dp)) if dp is not None else 0.0
+            if not (big > 0.0 and min(abs(d), abs(dp)) < 0.05 * big):
+                if (self.mode == 'cubic' and len(self.f) >= 2 and abs(dtp - dt) < 1e-9 * dt
+                        and abs(self.dts[-2] - dt) < 1e-9 * dt):
+                    fm = 0.0625 * self.f[-2] - 0.3125 * fpp + 0.9375 * f_prev + 0.3125 * f_now
+                else:
+                    fm = 0.5 * (f_prev + f_now) - d * dt * dt / 8.0
+            self.d_prev = d
+        self.f = (self.f + [f_prev])[-2:]
+        self.dts = (self.dts + [dt])[-2:]
+        return fm

@@ -1,0 +1,177 @@
+"""The observer's process model and process noise (numpy / python floats; no torch).
+
+Process model of one material, physical units:
+    d delta/dt = v
+    m dv/dt    = -g(v; theta) - k delta + F_ext + r(delta, v)
+    dz/dt      = v - |v| z / v_s
+    1 adapted parameter:   m dv/dt = -e^theta1 g(v) - k delta + F_ext + r(delta, v)
+    2 adapted parameters:  m dv/dt = -e^theta1 c_prior v - e^theta2 (g_nl(v) - r(delta, v))
+                                     - k delta + F_ext
+    g(v) = c_prior v + g_nl(v),  g_nl(v) = b2 v|v| + b3 v^3
+    r(delta, v) = f_ref sum_j w_j phi_j(delta / d_ref, v / v_ref)        (the learned residual)
+With two parameters the linear damping and the learned effect (what the model adds to LuGre:
+nonlinear damping and residual) each get their own online correction, so that an effect whose
+learned size is off for a new material does not bias the damping estimate.
+The classical LuGre observer is b2 = b3 = 0, r = 0 with c_prior the initial damping guess; the
+learned observer takes c_prior = c_hat(e), b2, b3 and w from a trained dynamics model
+(models.dynamics.DynamicsModel.process_coefficients). theta = log of the online correction of the
+learned coefficient(s): it keeps them positive and makes their random walk relative.
+
+`residual_basis` is the numpy twin of models.dynamics.basis_torch (same dictionary BASIS_NAMES;
+test/test_observer_process.py checks the two against each other).
+"""
+import math
+from dataclasses import dataclass, replace
+from typing import Optional
+
+import numpy as np
+
+BASIS_NAMES = ('x*y', '|x|*y', 'x^2', 'x|x|', 'x^3', 'x^2*y')
+
+
+def residual_basis(x: float, y: float):
+    """phi_j(x, y) of BASIS_NAMES and their partials (python floats): (phi, dphi/dx, dphi/dy)."""
+    ax = abs(x)
+    sx = 1.0 if x > 0 else (-1.0 if x < 0 else 0.0)
+    return ((x * y, ax * y, x * x, x * ax, x * x * x, x * x * y),
+            (y, sx * y, 2.0 * x, 2.0 * ax, 3.0 * x * x, 2.0 * x * y),
+            (x, ax, 0.0, 0.0, 0.0, x * x))
+
+
+def residual_basis_array(x, y) -> np.ndarray:
+    """phi_j(x, y) for numpy arrays, stacked on the last axis."""
+    ax = np.abs(x)
+    return np.stack([x * y, ax * y, x * x, x * ax, x * x * x, x * x * y], axis=-1)
+
+
+@dataclass
+class ProcessModel:
+    """Per-material process model (what the observer needs, nothing else); see the module
+    docstring. `c_prior_std` (and `b_prior_std` with two parameters) are the prior 1 sigma of
+    theta; `n_params` = 1 adapts one factor on the whole g, 2 adapts c and the nonlinear part
+    and the learned effect separately (only meaningful when the model has one)."""
+    k: float
+    sigma0: float
+    mu: float
+    v_s: float
+    c_prior: float
+    mass: float = 1.0
+    b2: float = 0.0
+    b3: float = 0.0
+    res_w: tuple = ()
+    d_ref: float = 1.0
+    v_ref: float = 1.0
+    f_ref: float = 100.0
+    c_prior_std: float = 0.3
+    b_prior_std: float = 0.3
+    n_params: int = 1
+    name: str = ''
+
+    def __post_init__(self):
+        for key in ('k', 'sigma0', 'mu', 'v_s', 'c_prior', 'mass'):
+            val = float(getattr(self, key))
+            if not math.isfinite(val) or val <= 0:
+                raise ValueError(f'ProcessModel {self.name!r}: {key} must be finite and > 0, got {val}')
+        if self.n_params not in (1, 2):
+            raise ValueError(f'ProcessModel: n_params must be 1 or 2, got {self.n_params}')
+        if self.res_w and len(self.res_w) != len(BASIS_NAMES):
+            raise ValueError(f'ProcessModel: res_w needs {len(BASIS_NAMES)} weights, got {len(self.res_w)}')
+        self.res_w = tuple(float(w) for w in self.res_w)
+
+    @classmethod
+    def lugre(cls, material, c_guess: float, c_prior_std: float = 0.3, mass: float = 1.0):
+        """The classical LuGre process model (linear damping c_guess, no residual)."""
+        return cls(material.k, material.sigma0, material.mu, material.v_s, float(c_guess), mass,
+                   c_prior_std=c_prior_std, name=f'lugre/{getattr(material, "name", "")}')
+
+    @classmethod
+    def learned(cls, coefficients: dict, c_prior_std: float = 0.3, n_params: Optional[int] = None,
+                b_prior_std: float = 0.3):
+        """From DynamicsModel.process_coefficients(material); n_params None: 2 when the learned
+        model has an effect beyond LuGre (nonlinear damping or a residual), else 1."""
+        co = dict(coefficients)
+        if n_params is None:
+            effect = co.get('b2', 0.0) > 0 or co.get('b3', 0.0) > 0 or any(co.get('res_w', ()))
+            n_params = 2 if effect else 1
+        return cls(**co, c_prior_std=c_prior_std, b_prior_std=b_prior_std, n_params=n_params)
+
+    def with_prior(self, c_prior: float) -> 'ProcessModel':
+        return replace(self, c_prior=float(c_prior))
+
+    @property
+    def has_effect(self) -> bool:
+        return self.b2 != 0.0 or self.b3 != 0.0 or any(self.res_w)
+
+    def accel(self, delta: float, v: float, rho1: float, rho2: float, f: float):
+        """(dv/dt, d/d delta, d/dv, G1, G2) at one point (python floats), G_j = the derivative
+        w.r.t. the part that theta_j scales (d/d theta1 = G1 + G2 with one parameter: pass
+        rho2 = rho1; then the residual is not scaled)."""
+        av = abs(v)
+        g1, dg1 = self.c_prior * v, self.c_prior
+        g2 = v * (self.b2 * av + self.b3 * v * v)
+        dg2 = 2.0 * self.b2 * av + 3.0 * self.b3 * v * v
+        r = rd = rv = 0.0
+        if self.res_w:     # residual_basis inlined (the hot path)
+            x, y = delta / self.d_ref, v / self.v_ref
+            w0, w1, w2, w3, w4, w5 = self.res_w
+            ax = abs(x)
+            sx = 1.0 if x > 0 else (-1.0 if x < 0 else 0.0)
+            fr = self.f_ref
+            r = fr * (y * (w0 * x + w1 * ax + w5 * x * x) + x * (w2 * x + w3 * ax + w4 * x * x))
+            rd = fr / self.d_ref * (y * (w0 + w1 * sx + 2.0 * w5 * x)
+                                    + 2.0 * (w2 * x + w3 * ax) + 3.0 * w4 * x * x)
+            rv = fr / self.v_ref * (w0 * x + w1 * ax + w5 * x * x)
+        im = 1.0 / self.mass
+        if self.n_params == 1:
+            return ((-rho1 * g1 - rho2 * g2 - self.k * delta + f + r) * im, (rd - self.k) * im,
+                    (rv - rho1 * dg1 - rho2 * dg2) * im, -rho1 * g1 * im, -rho2 * g2 * im)
+        e = rho2 * (r - g2)
+        return ((-rho1 * g1 + e - self.k * delta + f) * im, (rho2 * rd - self.k) * im,
+                (rho2 * (rv - dg2) - rho1 * dg1) * im, -rho1 * g1 * im, e * im)
+
+    def accel_array(self, delta, v, rho1, rho2, f):
+        """Vectorised dv/dt (numpy arrays): the UKF, the baselines' simulation, the tests."""
+        av = np.abs(v)
+        g = rho1 * self.c_prior * v + rho2 * v * (self.b2 * av + self.b3 * v * v)
+        r = 0.0
+        if self.res_w:
+            phi = residual_basis_array(delta / self.d_ref, v / self.v_ref)
+            r = self.f_ref * (phi @ np.asarray(self.res_w)) * (rho2 if self.n_params == 2 else 1.0)
+        return (-g - self.k * delta + f + r) / self.mass
+
+
+@dataclass
+class ProcessNoise:
+    """Process noise as continuous-time densities, so that any dt works.
+
+    - force noise on m dv/dt: q_F = (kappa_f f_meas)^2 dt_nom [N^2 s]: white force noise whose
+      dt_nom-average has a std of kappa_f f_meas, with f_meas = min(k r_delta, m r_v / dt_nom) the
+      smaller force equivalent of the two measurement noises. Tying Q to R keeps the filter's
+      bandwidth independent of the stream's amplitude (relative noise scales with it); the min
+      keeps the NIS consistent where v is the more precise channel (ramps, stiff materials).
+      `q_force` [N^2 s] overrides it.
+    - bristle noise q_z = (kappa_z v_s)^2 [m^2/s] (enters only sigma_Ft: z is not measured);
+    - random walk of each theta: q = rw_theta^2 [1/s] (relative drift of the coefficient per
+      sqrt(s)).
+    Defaults chosen on training data only: the 7 training materials on the paper push after 0.5 s
+    without contact (the observer runs before contact), sigma 0.01 and 0.02, the classical EKF
+    starting 30 % off. kappa_f 0.003-0.1 change nothing visible (Q is far below R: the filter
+    trusts the model); rw_theta 0 / 0.0003 / 0.001 / 0.003 / 0.01 gave worst F_n 0.029 / 0.028 /
+    0.026 / 0.029 / 0.045 of raw, worst F_t 0.264 / 0.264 / 0.260 / 0.260 / 0.282, damping error
+    from 2 s median 0.27 / 0.27 / 0.26 / 0.50 / 1.26 % (worst 0.72 % up to 0.003, 2.0 % at 0.01),
+    NIS per channel 0.99: 0.001 (the prototype's 0.003 was chosen on the abrupt-start paper push,
+    whose worst case is the EKF's start-at-a-step failure that no Q setting fixes)."""
+    kappa_f: float = 0.01
+    kappa_z: float = 0.05
+    rw_theta: float = 0.001
+    dt_nom: float = 0.01
+    q_force: Optional[float] = None
+
+    def densities(self, model: ProcessModel, r_delta: float, r_v: Optional[float] = None):
+        """(q_a [m^2/s^3], q_z [m^2/s], q_theta [1/s])."""
+        qf = self.q_force
+        if qf is None:
+            qf = (self.kappa_f * model.k * r_delta) ** 2 * self.dt_nom
+            if r_v is not None:
+                qf = min(qf, (self.kappa_f * model.mass * r_v / self.dt_nom) ** 2 * self.dt_nom)
+        return qf / model.mass ** 2, (self.kappa_z * model.v_s) ** 2, self.rw_theta ** 2

@@ -1,0 +1,202 @@
+"""observer.ekf: the EKF converges on LuGre streams, its transition matrix is the exact Jacobian
+of its discrete map, any dt works, channels and R are configurable, the outputs are consistent,
+and the UKF comparison (the EKF's known abrupt-start failure)."""
+import math
+
+import numpy as np
+import pytest
+
+from contact_estimator.observer import ContactEKF, ContactUKF, ProcessModel, run_filter
+from contact_estimator.observer.process import ProcessNoise
+
+from observer_helpers import ONSET_PUSH, material, ratios, stream
+
+
+def _run(s, std, model, channels=('delta', 'v'), **kw):
+    idx = [('delta', 'v', 'z').index(c) for c in channels]
+    f = ContactEKF(model, channels, noise_std=std[idx], **kw)
+    return run_filter(f, s.t, s.f_ext, s.measured), f
+
+
+@pytest.mark.parametrize('name', ['material_1', 'material_5', 'material_9', 'outside_1', 'outside_3'])
+@pytest.mark.parametrize('c0', [1.3, 0.7])
+def test_converges_on_lugre_streams(name, c0):
+    s, std = stream(name, forcing=ONSET_PUSH, t_end=5.5)
+    m = s.material
+    out, _ = _run(s, std, ProcessModel.lugre(m, c0 * m.c_n))
+    rn, rt = ratios(s, out)
+    assert rn <= 0.15 and rt <= 0.3
+    i2 = np.searchsorted(s.t, 2.5)
+    assert np.max(np.abs(out['c'][i2:] / m.c_n - 1)) <= 0.02
+    # the reported 1 sigma is consistent with the actual error: conservative by up to ~4x on the
+    # stiffest materials (Q dominates the tiny delta error there), never overconfident by > 3x
+    e = (out['f_n'] - m.k * s.true_state[:, 0])[100:] / out['sigma_fn'][100:]
+    assert 0.2 < np.std(e) < 3.0
+    assert np.all(out['sigma_c'][i2:] > 0)
+
+
+def _fd_jacobian(f, x0, dt, F0, F1, Fm, eps):
+    def step(x):
+        f.reset(x0=x, P0_diag=[0.0] * len(x))
+        f.predict(dt, F0, F1, Fm)
+        return np.array(f.x)
+    J = np.zeros((len(x0), len(x0)))
+    for j in range(len(x0)):
+        xp, xm = list(x0), list(x0)
+        xp[j] += eps[j]
+        xm[j] -= eps[j]
+        J[:, j] = (step(xp) - step(xm)) / (2 * eps[j])
+    step(x0)
+    return J, np.array(f.phi)
+
+
+@pytest.mark.parametrize('n_params', [1, 2])
+@pytest.mark.parametrize('learned', [False, True])
+def test_transition_matrix_is_the_jacobian_of_the_step(n_params, learned):
+    m = material('material_4')
+    pm = ProcessModel(m.k, m.sigma0, m.mu, m.v_s, m.c_n, n_params=n_params, b2=30.0 if (learned or n_params == 2) else 0.0)
+    if learned:
+        pm.b3, pm.d_ref, pm.v_ref = 5.0, 100.0 / m.k, 1.0
+        pm.res_w = (0.02, -0.01, 0.005, 0.003, -0.001, 0.002)
+    f = ContactEKF(pm, ('delta', 'v'), noise_std=(1e-4, 1e-3))
+    # no velocity reversal inside the step (there the z mean is split at the zero crossing and
+    # the z row keeps the unsplit derivative: exact elsewhere); 2 substeps at this stiffness
+    x0 = [0.02, 0.5, 0.002] + [0.1, -0.05][:n_params]
+    J, phi = _fd_jacobian(f, x0, 0.01, 380.0, 400.0, 391.0, [1e-7, 1e-6, 1e-8, 1e-6, 1e-6][:3 + n_params])
+    assert phi.shape == (3, 3 + n_params)
+    np.testing.assert_allclose(phi, J[:3], rtol=1e-4, atol=1e-7)
+    np.testing.assert_allclose(J[3:], np.eye(3 + n_params)[3:], atol=1e-9)
+
+
+@pytest.mark.parametrize('n_params', [1, 2])
+def test_accel_partials_match_finite_differences(n_params):
+    pm = ProcessModel(5000.0, 300.0, 0.5, 0.008, 100.0, b2=20.0, b3=3.0, n_params=n_params,
+                      res_w=(0.03, -0.02, 0.01, 0.004, -0.002, 0.005), d_ref=0.02, v_ref=1.4)
+    d, v, r1, r2, F = 0.03, -0.2, 1.1, 0.9, 150.0
+    a, ad, av, g1, g2 = pm.accel(d, v, r1, r2, F)
+    h = 1e-7
+    num = lambda i, dx: (pm.accel(*[x + dx if k == i else x for k, x in enumerate((d, v, r1, r2, F))])[0]
+                         - pm.accel(*[x - dx if k == i else x for k, x in enumerate((d, v, r1, r2, F))])[0]) / (2 * dx)
+    assert ad == pytest.approx(num(0, h), rel=1e-6)
+    assert av == pytest.approx(num(1, h), rel=1e-6)
+    # d/d theta = rho d/d rho
+    assert g1 == pytest.approx(r1 * num(2, h), rel=1e-6)
+    assert g2 == pytest.approx(r2 * num(3, h), rel=1e-6)
+    if n_params == 2:    # the effect's scale multiplies the nonlinear damping and the residual
+        assert pm.accel(d, v, r1, 0.0, F)[0] == pytest.approx((-r1 * 100.0 * v - 5000.0 * d + F) / 1.0)
+    assert a == pytest.approx(pm.accel_array(np.array([d]), np.array([v]), r1, r2, F)[0])
+
+
+def test_any_dt_1khz_and_jitter():
+    m = material('material_8')
+    s, std = stream('material_8', t_end=3.0, dt=0.001, seed=4, forcing=ONSET_PUSH)
+    out, _ = _run(s, std, ProcessModel.lugre(m, 1.3 * m.c_n))
+    rn, rt = ratios(s, out)
+    assert rn < 0.15 and rt < 0.3 and abs(out['c'][-1] / m.c_n - 1) < 0.02
+    rng = np.random.default_rng(1)
+    t = np.concatenate([[0.0], np.cumsum(rng.uniform(0.005, 0.015, 500))])
+    s2, std2 = stream('material_8', seed=9, forcing=ONSET_PUSH, t=t)
+    out2, _ = _run(s2, std2, ProcessModel.lugre(m, 1.3 * m.c_n))
+    rn, rt = ratios(s2, out2)
+    assert rn < 0.15 and rt < 0.3 and abs(out2['c'][-1] / m.c_n - 1) < 0.02
+
+
+def test_channels_configurable_and_adaptive_R():
+    s, std = stream('material_3', seed=8)
+    m = s.material
+    out, _ = _run(s, std, ProcessModel.lugre(m, m.c_n), channels=('delta', 'v', 'z'))
+    assert np.nanmean(out['n_meas'][1:]) == 3
+    # with z measured, F_t beats raw sigma0 z_meas
+    assert ratios(s, out)[1] < 0.5
+    # adaptive R from a 3x wrong guess converges towards the true noise
+    f = ContactEKF(ProcessModel.lugre(m, m.c_n), ('delta', 'v'), noise_std=3 * std[:2],
+                   adaptive_R=True, tau_R=1.0)
+    run_filter(f, s.t, s.f_ext, s.measured)
+    est = np.sqrt(f.R) / std[:2]
+    assert np.all((est > 0.7) & (est < 1.4))
+    # a missing sample (NaN) is skipped, not fatal
+    meas = s.measured.copy()
+    meas[200, 0] = np.nan
+    f = ContactEKF(ProcessModel.lugre(m, m.c_n), ('delta', 'v'), noise_std=std[:2])
+    out = run_filter(f, s.t, s.f_ext, meas)
+    assert out['n_meas'][200] == 1 and np.isfinite(out['f_n']).all()
+
+
+def test_bad_configuration_is_refused_with_the_reason():
+    pm = ProcessModel.lugre(material('material_2'), 70.0)
+    with pytest.raises(ValueError, match='channels'):
+        ContactEKF(pm, ('delta', 'F'), noise_std=(1.0, 1.0))
+    with pytest.raises(ValueError, match='noise_std'):
+        ContactEKF(pm, ('delta', 'v'))
+    with pytest.raises(ValueError, match='noise_std'):
+        ContactEKF(pm, ('delta', 'v'), noise_std=(1e-4, 0.0))
+    with pytest.raises(ValueError, match='c_prior'):
+        ProcessModel(1000.0, 80.0, 0.3, 0.015, -1.0)
+
+
+def test_margin_and_probability_of_admissibility():
+    s, std = stream('material_2', seed=2)
+    m = s.material
+    out, _ = _run(s, std, ProcessModel.lugre(m, m.c_n))
+    np.testing.assert_allclose(out['margin'], m.mu * np.abs(out['f_n']) - np.abs(out['f_t']))
+    assert np.all((out['p_admissible'] >= 0) & (out['p_admissible'] <= 1))
+    p = 0.5 * (1 + np.vectorize(math.erf)(out['margin'] / out['sigma_margin'] / math.sqrt(2)))
+    np.testing.assert_allclose(out['p_admissible'], p)
+    # the truth is admissible throughout (the reduced LuGre z is bounded by v_s): p is high
+    assert np.mean(out['p_admissible'][50:] > 0.5) > 0.95
+
+
+def test_two_parameters_identify_linear_and_quadratic_damping():
+    """With the quadratic effect in the truth and the structure known, both coefficients start
+    30 % off and are identified online (a multi-sine excites both)."""
+    from contact_estimator.observer.baselines import truth_process_model
+    from contact_estimator.physics.lugre import Unmodelled
+    eff = Unmodelled('quadratic')
+    s, std = stream('material_7', forcing=ONSET_PUSH, t_end=10.5, effect=eff)
+    m = s.material
+    exact = truth_process_model(m, eff)
+    pm = ProcessModel(m.k, m.sigma0, m.mu, m.v_s, 1.3 * m.c_n, b2=0.7 * exact.b2, n_params=2)
+    out, _ = _run(s, std, pm)
+    assert abs(out['c'][-1] / m.c_n - 1) < 0.05
+    assert abs(0.7 * out['effect'][-1] - 1) < 0.1      # the effect's scale: 1/0.7 identified
+    assert ratios(s, out)[0] < 0.15
+
+
+def test_abrupt_start_ekf_failure_and_ukf():
+    """Known limitation: the paper push starts with a 150 N step at t = 0; with c 30 % high the
+    EKF's first linearisations on the stiff material_5 lock c onto a wrong value, the UKF not."""
+    s, std = stream('material_5')
+    m = s.material
+    e, _ = _run(s, std, ProcessModel.lugre(m, 1.3 * m.c_n))
+    f = ContactUKF(ProcessModel.lugre(m, 1.3 * m.c_n), ('delta', 'v'), noise_std=std[:2])
+    u = run_filter(f, s.t, s.f_ext, s.measured)
+    i2 = np.searchsorted(s.t, 2.0)
+    assert np.max(np.abs(u['c'][i2:] / m.c_n - 1)) <= 0.02
+    assert ratios(s, u)[0] <= 0.15
+    assert np.max(np.abs(e['c'][i2:] / m.c_n - 1)) > 0.02      # documents the EKF failure
+
+
+def test_process_noise_tied_to_the_measurement_noise():
+    pm = ProcessModel.lugre(material('material_5'), 200.0)
+    qa, qz, qth = ProcessNoise().densities(pm, 1e-5, 1e-4)
+    # force equivalent: min(k r_delta, m r_v / dt) = min(0.15, 0.01) N
+    assert qa == pytest.approx((0.01 * 0.01) ** 2 * 0.01)
+    assert qth == pytest.approx(0.001 ** 2) and qz == pytest.approx((0.05 * 0.002) ** 2)
+    assert ProcessNoise(q_force=2.0).densities(pm, 1e-5)[0] == 2.0
+
+
+def test_unrolled_covariance_equals_the_generic_one():
+    m = material('material_4')
+    for n_params in (1, 2):
+        pm = ProcessModel(m.k, m.sigma0, m.mu, m.v_s, m.c_n, b2=30.0, n_params=n_params)
+        f = ContactEKF(pm, ('delta', 'v'), noise_std=(1e-4, 1e-3))
+        rng = np.random.default_rng(0)
+        A = rng.normal(size=(3 + n_params, 3 + n_params))
+        f.reset(x0=[0.02, 0.5, 0.002] + [0.1] * n_params)
+        f.P = (A @ A.T * 1e-4).tolist()
+        P0 = [row[:] for row in f.P]
+        f.predict(0.01, 380.0, 400.0, 391.0)
+        fast = np.array(f.P)
+        f.P = P0
+        f._propagate_cov_generic(0.01)
+        np.testing.assert_allclose(fast, np.array(f.P), rtol=1e-12, atol=1e-18)
