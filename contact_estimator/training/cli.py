@@ -27,7 +27,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--dataset-config', default=None,
                    help='dataset protocol YAML (default config/dataset.yaml)')
     p.add_argument('--preset', choices=PRESETS, default='paper', help='training preset (%(default)s)')
-    p.add_argument('--method', choices=METHODS, required=True)
+    p.add_argument('--method', choices=METHODS + ('dynamics',), required=True,
+                   help='dynamics: the dynamics-form model (training/dynamics.py, config/dynamics.yaml)')
     p.add_argument('--density', choices=('dense', 'sparse'), default='dense')
     p.add_argument('--noise', type=float, default=None, metavar='SIGMA',
                    help='draw fresh measurement noise of this level on the ground truth '
@@ -103,6 +104,9 @@ def _run(args) -> int:
     from contact_estimator.training.stages import resolve_device
     from contact_estimator.training.trainer import train_model
     resolve_device(args.device)                 # refuse a bad --device before reading any data
+    if args.method == 'dynamics':
+        from contact_estimator.training.dynamics import run_cli
+        return run_cli(args)
     if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
     dataset_cfg = load_config('dataset', args.dataset_config)
