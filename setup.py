@@ -7,7 +7,7 @@ from setuptools import find_packages, setup
 PACKAGE = 'contact_estimator'
 # The subcommands of contact_estimator/cli.py (test/test_cli.py checks that the two lists agree).
 SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'estimator_lifecycle', 'recorder', 'demo',
-               'bag', 'bench', 'export')
+               'bag', 'bench', 'export', 'observer')
 
 
 def tree(folder):

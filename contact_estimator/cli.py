@@ -49,6 +49,9 @@ SUBCOMMANDS = {
     'export': ('contact_estimator.models.export',
                'export a trained model to ONNX / TorchScript (C++, ros2_control), with a parity check',
                False),
+    'observer': ('contact_estimator.observer.cli',
+                 'online observer offline: held-out evaluation table (eval), run on a bag (run)',
+                 False),
 }
 # Older names, still accepted: alias -> subcommand.
 ALIASES = {'train': 'trainer', 'record': 'recorder'}
@@ -214,6 +217,10 @@ def bench_main() -> int:
 
 def export_main() -> int:
     return run_executable('export')
+
+
+def observer_main() -> int:
+    return run_executable('observer')
 
 
 if __name__ == '__main__':

@@ -23,6 +23,7 @@ CONTRACT = {
     'bench': 'contact_estimator.bench.runner',
     'bag': 'contact_estimator.bags.cli',
     'export': 'contact_estimator.models.export',
+    'observer': 'contact_estimator.observer.cli',
 }
 
 

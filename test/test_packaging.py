@@ -21,7 +21,7 @@ REPO = Path(__file__).resolve().parent.parent
 PACKAGE = 'contact_estimator'
 # One executable per subcommand, same name (test_cli checks the list against cli.SUBCOMMANDS).
 SUBCOMMANDS = ('generate', 'trainer', 'study', 'replay', 'estimator', 'estimator_lifecycle', 'recorder', 'demo',
-               'bag', 'bench', 'export')
+               'bag', 'bench', 'export', 'observer')
 ALIASES = ('train', 'record')
 EXECUTABLES = SUBCOMMANDS + ('contact-estimator',)
 MODULES = {'generate': 'contact_estimator.data.generate', 'trainer': 'contact_estimator.training.cli',
@@ -30,7 +30,7 @@ MODULES = {'generate': 'contact_estimator.data.generate', 'trainer': 'contact_es
            'estimator_lifecycle': 'contact_estimator.ros.estimator_lifecycle',
            'recorder': 'contact_estimator.ros.recorder_node', 'demo': 'contact_estimator.demo',
            'bag': 'contact_estimator.bags.cli', 'bench': 'contact_estimator.bench.runner',
-           'export': 'contact_estimator.models.export'}
+           'export': 'contact_estimator.models.export', 'observer': 'contact_estimator.observer.cli'}
 VENV_BIN = Path(sys.executable).parent
 
 

@@ -1,0 +1,131 @@
+"""observer.evalset / evaluation / targets / report and `contact-estimator observer`: a tiny
+evaluation set end to end (checkpoints given on the command line), the targets' verdicts agree
+with the rows, the table, plots and README block are written; the evaluation set is
+deterministic and held out; `observer run` on a bag."""
+import json
+import textwrap
+
+import numpy as np
+import pytest
+
+from contact_estimator.config import load_config
+from contact_estimator.data.contact_bag import write_contact_bag
+from contact_estimator.data.synthetic import synthetic_contact_data
+from contact_estimator.models.dynamics import save_dynamics
+from contact_estimator.observer import cli as obs_cli
+from contact_estimator.observer import evalset, report
+from contact_estimator.observer.targets import TARGETS, check_all
+from contact_estimator.physics.lugre import PhysicsConfig
+from contact_estimator.physics.materials import load_materials
+from contact_estimator.physics.pushes import simulate_rows
+
+from observer_helpers import tiny_dynamics
+
+TINY = textwrap.dedent('''\
+    extends: observer_eval
+    time: {t_end: 6.0}
+    profiles:
+      multisine: {count: 1}
+      step: {count: 1}
+      ramp: {count: 1}
+    late_start: {count: 1, at: 3.0}
+    materials:
+      held_out: [material_3, outside_1]
+      training: [material_1, material_4]
+    noise: {sigmas: [0.01]}
+    worlds: {quadratic: null, hunt_crossley: null}
+    plots: [multisine00]
+    ''')
+
+
+@pytest.fixture(scope='module')
+def tiny_eval(tmp_path_factory, tiny_model):
+    tmp = tmp_path_factory.mktemp('obs_eval')
+    (tmp / 'tiny.yaml').write_text(TINY)
+    model, hist, series, cfg = tiny_dynamics('linear', False)
+    ck = save_dynamics(tmp / 'dyn.pt', model, cfg, [s.material for s in series], hist,
+                       {'physics': {'unmodelled': {'kind': 'none'}}})
+    readme = tmp / 'README.md'
+    readme.write_text(f'# x\n\n{report.README_BEGIN}\nold\n{report.README_END}\n')
+    rc = obs_cli.main(['eval', '--config', str(tmp / 'tiny.yaml'), '--out', str(tmp / 'out'),
+                       '--lugre-model', str(ck), '--pinn', str(tiny_model), '--readme', str(readme)])
+    return rc, tmp
+
+
+def test_eval_writes_table_plots_and_readme_block(tiny_eval):
+    rc, tmp = tiny_eval
+    assert rc == 0
+    out = tmp / 'out'
+    rows = json.loads((out / 'rows.json').read_text())
+    summary = json.loads((out / 'summary.json').read_text())
+    assert len(rows) == 3 * 2 + 2 == summary['n_cases']     # 3 profiles x 2 materials + 2 late
+    table = (out / 'eval_table.md').read_text()
+    assert table.count('\n| multisine00/') + table.count('\n| step00/') + table.count('\n| ramp00/') == 8
+    assert '| **worst** |' in table and '## Targets' in table
+    for key in ('learned', 'ekf_true_c', 'ekf_lugre', 'ls_sim', 'savgol', 'pinn'):
+        assert all(f'{key}_fn' in r and np.isfinite(r[f'{key}_fn']) for r in rows)
+    assert (out / 'multisine00.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
+    block = (out / 'summary.md').read_text().strip()
+    assert block in (tmp / 'README.md').read_text() and 'old' not in (tmp / 'README.md').read_text()
+    assert summary['wrong_descriptor']['n'] >= 1
+
+
+def test_verdicts_agree_with_the_rows(tiny_eval):
+    _, tmp = tiny_eval
+    rows = json.loads((tmp / 'out' / 'rows.json').read_text())
+    for t, res in zip(TARGETS, check_all(rows)):
+        vals = [t.value(r) for r in rows if t.applies(r) and t.value(r) is not None]
+        if not vals:
+            assert res['verdict'] == 'n/a'
+            continue
+        assert res['verdict'] == ('PASS' if max(vals) <= t.limit else 'FAIL')
+        assert res['n_pass'] == sum(v <= t.limit for v in vals) and res['worst'] == max(vals)
+    # the raw baseline, independently: relative noise sigma x std of the true channel
+    r0 = rows[0]
+    assert r0['raw_fn_mae'] > 0 and r0['learned_fn_mae'] < r0['raw_fn_mae']
+
+
+def test_evaluation_set_is_deterministic_and_shifted():
+    cfg = evalset.eval_config()
+    a, b = evalset.build_cases(cfg), evalset.build_cases(cfg)
+    assert [c.name for c in a] == [c.name for c in b] and len(a) >= 20 * 2 * 2 * 3
+    profiles = evalset.build_profiles(cfg)
+    ms = [p for p in profiles if p.kind == 'multisine']
+    assert len(ms) >= 20 and {p.kind for p in profiles} == {'multisine', 'step', 'ramp'}
+    freqs = [f for p in ms for _, f, _ in p.forcing.profile.terms]
+    assert max(freqs) <= 3.0 and max(freqs) > 1.5
+    assert all(p.forcing(p.t_contact - 0.01) == 0.0 and p.t_contact >= 0.5 for p in profiles)
+    groups = {c.group for c in a}
+    assert groups == {'train', 'zero_shot', 'outside'}
+    outside = {c.material.name for c in a if c.group == 'outside'}
+    assert len(outside) >= 3
+    # held out from training: the paper push is not among the profiles
+    paper = PhysicsConfig.from_config(load_config('dataset')).forcing
+    assert all(p.forcing.profile != paper for p in ms)
+
+
+def test_eval_truth_is_the_physics(tmp_path):
+    """The evaluation streams' truth is the physics' own simulation (oracle: physics.simulate)."""
+    from contact_estimator.physics.lugre import simulate
+    cfg = load_config('observer_eval', overrides={'time': {'t_end': 3.0}})
+    case = evalset.build_cases(cfg)[0]
+    es = evalset.simulate_cases([case], cfg)[case.name]
+    ref = simulate([case.material], PhysicsConfig(forcing=case.profile.forcing, rtol=1e-10, atol=1e-10),
+                   es.series.t).state[0]
+    assert np.max(np.abs(es.series.true_state - ref) / np.std(ref, axis=0)) < 1e-3
+    assert np.allclose(np.std(es.series.measured - es.series.true_state, axis=0) / es.noise_std, 1, atol=0.1)
+
+
+def test_observer_run_on_a_bag(tmp_path, capsys):
+    mats = [m for m in load_materials() if m.name in ('material_4',)]
+    data = synthetic_contact_data(mats, load_config('dataset'), noise_sigma=0.01, seed=5)
+    bag = write_contact_bag(tmp_path / 'bag', data)
+    model, hist, series, cfg = tiny_dynamics('linear', False)
+    ck = save_dynamics(tmp_path / 'dyn.pt', model, cfg, [s.material for s in series], hist, {})
+    rc = obs_cli.main(['run', '--bag', str(bag), '--model', str(ck), '--out', str(tmp_path / 'e.csv')])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert 'material_4' in out and 'F_n MAE' in out
+    lines = (tmp_path / 'e.csv').read_text().splitlines()
+    assert len(lines) == 1 + len(data.series[0].t)
+    assert obs_cli.main(['run', '--bag', str(bag), '--model', str(tmp_path / 'missing.pt')]) == 2
