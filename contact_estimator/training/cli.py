@@ -106,7 +106,7 @@ def _run(args) -> int:
     resolve_device(args.device)                 # refuse a bad --device before reading any data
     if args.method == 'dynamics':
         from contact_estimator.training.dynamics import run_cli
-        return run_cli(args)
+        return run_cli(args, parse_overrides(args.set))
     if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
     dataset_cfg = load_config('dataset', args.dataset_config)

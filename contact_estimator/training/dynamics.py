@@ -269,6 +269,7 @@ def train_dynamics(series: Sequence[MaterialSeries], cfg: dict, seed: int = 0, m
     try:
         sh = cfg['shooting']
         win = build_windows(series, sh['channels'], int(sh['window']), int(sh['stride']))
+        torch.manual_seed(int(seed))       # the initial weights too: reproducible in any call order
         model = DynamicsModel({**cfg['architecture'], 'mass': float(mass)})
         hist = fit(model, win, cfg, seed, progress)
         if cfg['prune']['enabled']:
@@ -310,14 +311,14 @@ def training_series(data, noise: Optional[float], noise_mode: str, seed: int) ->
     return out
 
 
-def run_cli(args) -> int:
-    """`contact-estimator trainer --method dynamics ...` (arguments of training.cli.build_parser;
-    --density, --scope and --collocation do not apply and are refused when set)."""
+def run_cli(args, overrides: dict) -> int:
+    """`contact-estimator trainer --method dynamics ...` (arguments of training.cli.build_parser,
+    `overrides` its parsed --set; --density, --scope and --collocation do not apply and are
+    refused when set)."""
     from contact_estimator.data.contact_bag import read_contact_bag
     from contact_estimator.data.synthetic import synthetic_contact_data
     from contact_estimator.models.dynamics import save_dynamics
     from contact_estimator.physics.materials import load_materials
-    from contact_estimator.training.cli import parse_overrides
     for flag, value, default in (('--density', args.density, 'dense'), ('--scope', args.scope, 'interp'),
                                  ('--collocation', args.collocation, None)):
         if value != default:
@@ -325,7 +326,7 @@ def run_cli(args) -> int:
     if args.noise is not None and (args.noise < 0 or args.noise != args.noise):
         raise ValueError(f'--noise must be >= 0, got {args.noise}')
     dataset_cfg = load_config('dataset', args.dataset_config)
-    cfg = dynamics_config(args.preset, args.config, parse_overrides(args.set))
+    cfg = dynamics_config(args.preset, args.config, overrides)
     if args.threads is not None:
         cfg['runtime']['threads'] = int(args.threads)
     if args.bag:
