@@ -18,7 +18,7 @@ learned observer takes c_prior = c_hat(e), b2, b3 and w from a trained dynamics 
 learned coefficient(s): it keeps them positive and makes their random walk relative.
 
 `residual_basis` is the numpy twin of models.dynamics.basis_torch (same dictionary BASIS_NAMES;
-test/test_observer_process.py checks the two against each other).
+test/test_dynamics_model.py checks the two against each other).
 """
 import math
 from dataclasses import dataclass, replace
