@@ -1,4 +1,4 @@
-"""observer.evalset / evaluation / targets / report and `contact-estimator observer`: a tiny
+"""observer.evalset / evaluation / targets / eval_tables and `contact-estimator observer`: a tiny
 evaluation set end to end (checkpoints given on the command line), the targets' verdicts agree
 with the rows, the table, plots and README block are written; the evaluation set is
 deterministic and held out; `observer run` on a bag."""
@@ -13,7 +13,8 @@ from contact_estimator.data.contact_bag import write_contact_bag
 from contact_estimator.data.synthetic import synthetic_contact_data
 from contact_estimator.models.dynamics import save_dynamics
 from contact_estimator.observer import cli as obs_cli
-from contact_estimator.observer import evalset, report
+from contact_estimator.observer import eval_tables as report
+from contact_estimator.observer import evalset
 from contact_estimator.observer.targets import TARGETS, check_all
 from contact_estimator.physics.lugre import PhysicsConfig
 from contact_estimator.physics.materials import load_materials

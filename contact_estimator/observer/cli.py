@@ -109,7 +109,7 @@ def pinn_model(cfg: dict, models_dir: Path, given=None):
 
 def run_eval(args) -> int:
     import torch
-    from contact_estimator.observer import evalset, evaluation, report, targets
+    from contact_estimator.observer import evalset, evaluation, targets
     from contact_estimator.observer.process import ProcessModel, ProcessNoise
     torch.set_num_threads(1)
     t_start = time.perf_counter()
@@ -179,7 +179,7 @@ def _wrong_descriptor(streams, cfg, noise, learned_none, mats) -> dict:
 
 
 def _write(out: Path, summary: dict, cfg: dict, kept: dict, args) -> None:
-    from contact_estimator.observer import report
+    from contact_estimator.observer import eval_tables as report
     for name, (es, res) in kept.items():
         report.plot_case(out / f"{es.case.profile.name}.png", es, res)
     worlds = ', '.join(f"{w}: terms {i['terms']}" for w, i in summary['models'].items())
