@@ -132,6 +132,14 @@ def test_bad_configuration_is_refused_with_the_reason():
         ContactEKF(pm, ('delta', 'v'), noise_std=(1e-4, 0.0))
     with pytest.raises(ValueError, match='c_prior'):
         ProcessModel(1000.0, 80.0, 0.3, 0.015, -1.0)
+    f = ContactEKF(pm, ('delta', 'v'), noise_std=(1e-4, 1e-3))
+    f.update(0.01, 0.0, 0.0, (0.0, 0.0))
+    before = (list(f.x), [row[:] for row in f.P])
+    for dt, f0, f1 in ((0.0, 0.0, 0.0), (-0.01, 0.0, 0.0), (math.nan, 0.0, 0.0), (0.01, 0.0, math.inf)):
+        with pytest.raises(ValueError, match='dt must be finite and > 0'):
+            f.update(dt, f0, f1, (0.0, 0.0))
+    assert (f.x, f.P) == before                      # a refused sample changes nothing
+    assert math.isfinite(f.update(0.01, 0.0, 1.0, (0.0, 0.0)).f_n)
 
 
 def test_margin_and_probability_of_admissibility():

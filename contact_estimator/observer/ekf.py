@@ -353,10 +353,15 @@ class ContactEKF:
         return Estimate(fn, ft, s_fn, s_ft, margin, s_m, p_adm, c, s_c, eff, s_eff, nis, n)
 
     def update(self, dt: float, f_prev: float, f_now: float, y) -> Estimate:
-        """One sample: propagate over dt with F_ext from f_prev to f_now, then correct with y."""
+        """One sample: propagate over dt with F_ext from f_prev to f_now, then correct with y.
+        The first call starts from y (dt and the forces unused);
+        later, a dt that is not finite and > 0 or a non-finite force is refused (ValueError, state kept)."""
         if self.x is None:
             self.reset(y)
             return self.outputs()
+        if not (dt > 0.0 and math.isfinite(dt) and math.isfinite(f_prev) and math.isfinite(f_now)):
+            raise ValueError(f'ContactEKF.update: dt must be finite and > 0 and the forces finite, '
+                             f'got dt={dt!r}, f_prev={f_prev!r}, f_now={f_now!r}')
         fm = self._force.mid(dt, f_prev, f_now)
         self._t_since_reset += dt
         self.predict(dt, f_prev, f_now, fm)
