@@ -77,10 +77,11 @@ def test_bad_executor_options_are_refused(tmp_path, capsys):
     assert 'trains on the CPU only' in capsys.readouterr().err
 
 
-# Four cheap cells (data-only, four seeds), two at a time: one finishes, the others are running
-# or queued when the signal comes.
+# Eight cheap cells (data-only, eight seeds), two at a time: one finishes, the others are running
+# or queued when the signal comes (with four, a loaded machine (load 10) once finished them all
+# before the signal arrived).
 SMALL = {'extends': 'study.quick', 'grid': {'methods': ['data'], 'scopes': ['interp'],
-                                            'seeds': [0, 1, 2, 3]}, 'ude': {'conditions': []}}
+                                            'seeds': list(range(8))}, 'ude': {'conditions': []}}
 
 
 @pytest.mark.parametrize('sig', [signal.SIGTERM, signal.SIGINT], ids=['SIGTERM', 'SIGINT'])
@@ -118,7 +119,7 @@ def test_a_signal_cancels_the_outstanding_cells_and_keeps_the_finished_ones(tmp_
         assert 'interrupted; finished cells are in results.json' in output
         res = json.loads((out / 'results.json').read_text())
         ok = [k for k, v in res['cells'].items() if v['status'] == 'ok']
-        assert set(done) <= set(ok) and len(ok) < 4 and res['failures'] == {}
+        assert set(done) <= set(ok) and len(ok) < 8 and res['failures'] == {}
         assert all(records(res, k) for k in ok)
         wait_for(lambda: not alive(children), timeout=30, what='every Ray process of the run gone')
         assert [n for n in os.listdir(tmp) if n.startswith('ce-ray-')] == []   # Ray's temp dir removed
