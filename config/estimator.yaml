@@ -9,9 +9,10 @@
 #         reliability: reliable     # default best_effort: matches reliable and best-effort publishers
 contact_estimator:
   ros__parameters:
-    mode: trajectory
-    model_path: ''              # checkpoint from `contact-estimator trainer` (set it at run time too);
-                                # with backend onnx: the .onnx from `contact-estimator export`
+    mode: observer              # observer (EKF on measured state + applied force) | trajectory (paper models)
+    model_path: ''              # observer: '' = classical LuGre EKF, or a dynamics checkpoint
+                                # (`contact-estimator trainer --method dynamics`); trajectory: a trainer
+                                # checkpoint, or with backend onnx the .onnx from `contact-estimator export`
     material: material_3        # name from config/materials.yaml (or the model's table)
     # explicit descriptor of an unseen material (all four > 0: used instead of the name)
     k: 0.0
@@ -19,6 +20,17 @@ contact_estimator:
     mu: 0.0
     v_s: 0.0
     input_topic: /contact/material_3/measured_state
+    force_topic: /contact/material_3/applied_force   # observer: F_ext (WrenchStamped force.z)
+    force_max_age: 0.05         # s: older held force at a state stamp -> sample dropped (stale_force)
+    observer_channels: [delta, v]   # measured channels the observer uses (z optional)
+    noise_delta: 0.0            # sensor 1 sigma [m]; 0 = estimated from the innovations
+    noise_v: 0.0                # [m/s]
+    noise_z: 0.0                # [m] (only if z is a channel)
+    c_prior: 0.0                # prior damping [N s/m]; 0 = material table / learned c_hat(e)
+    c_prior_std: 0.3            # prior 1 sigma of log(c / c_prior)
+    nis_window: 1.0             # s: NIS chi-square window (model-mismatch WARN)
+    nis_alpha: 0.001            # two-sided false-alarm probability of the band
+    error_periods: 100.0        # observer: ERROR after this many expected periods without input
     descriptor_topic: ''        # e.g. /contact/material_3/descriptor to follow announced materials
     frame_id: contact
     # input range per channel: a value beyond is dropped as out_of_range (the material table
@@ -30,6 +42,8 @@ contact_estimator:
     wrench_topic: ~/wrench
     admissibility_topic: ~/admissibility
     state_topic: ~/state
+    wrench_sigma_topic: ~/wrench_sigma   # observer: 1 sigma of F_n (force.z), F_t (force.x)
+    observer_topic: ~/observer           # observer: Float64MultiArray (README: layout)
     diagnostics_topic: /diagnostics
     diagnostics_period: 1.0
     # diagnostics rules (README, "Diagnostics levels"): STALE after stale_periods / expected_rate s

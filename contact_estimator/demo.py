@@ -98,7 +98,7 @@ def run_live(dataset: Path, model: Path, material: str, rate: float, out: Path, 
         print(f'  DDS: ROS_DOMAIN_ID={env["ROS_DOMAIN_ID"]}, discovery range LOCALHOST', flush=True)
         try:
             est = _start('estimator_node', 'contact_estimator',
-                         {'model_path': str(model), 'material': material, 'input_topic': measured},
+                         {'mode': 'trajectory', 'model_path': str(model), 'material': material, 'input_topic': measured},
                          env, out, 'estimator')
             procs.append(est)
             rec = _start('recorder_node', 'contact_recorder',

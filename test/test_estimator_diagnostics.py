@@ -31,7 +31,7 @@ def test_sensor_data_qos_publisher_and_every_diagnostics_level(ros_env, tmp_path
     from contact_estimator.models.contact_model import ContactModel
     model = ContactModel.load(tiny_model)
     est = start('estimator_node', 'contact_estimator',
-                {'model_path': str(tiny_model), 'input_topic': '/sensor/measured_state',
+                {'mode': 'trajectory', 'model_path': str(tiny_model), 'input_topic': '/sensor/measured_state',
                  'descriptor_topic': '/sensor/descriptor', 'expected_rate': 50.0, 'diagnostics_period': 0.25},
                 ros_env, tmp_path, 'est_levels')
     probe = Probe(rclpy_context, prefix='/sensor', input_qos=qos_profile_sensor_data)
@@ -83,7 +83,7 @@ def test_qos_override_of_the_input_subscription(ros_env, tmp_path, tiny_model, r
     from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
     topic = '/o/measured_state'
     est = start('estimator_node', 'contact_estimator',
-                {'model_path': str(tiny_model), 'input_topic': topic, 'expected_rate': 0.0,
+                {'mode': 'trajectory', 'model_path': str(tiny_model), 'input_topic': topic, 'expected_rate': 0.0,
                  'diagnostics_period': 0.25, 'qos_overrides': {topic: {'subscription': {'reliability': 'reliable'}}}},
                 ros_env, tmp_path, 'est_override')
     probe = Probe(rclpy_context, prefix='/o', input_qos=qos_profile_sensor_data)

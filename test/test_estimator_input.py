@@ -28,7 +28,7 @@ def inprocess_estimator(tiny_model, ros_env):
     from contact_estimator.ros.estimator_node import ContactEstimatorNode
     ctx = Context()
     rclpy.init(context=ctx)
-    overrides = [Parameter('model_path', value=str(tiny_model)), Parameter('input_topic', value='/fuzz/in'),
+    overrides = [Parameter('mode', value='trajectory'), Parameter('model_path', value=str(tiny_model)), Parameter('input_topic', value='/fuzz/in'),
                  Parameter('wrench_topic', value='/fuzz/wrench'),
                  Parameter('admissibility_topic', value='/fuzz/admissibility'),
                  Parameter('state_topic', value='/fuzz/state'), Parameter('diagnostics_topic', value='/fuzz/diag')]

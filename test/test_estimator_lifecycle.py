@@ -33,7 +33,7 @@ def test_lifecycle_configure_activate_deactivate_cleanup_shutdown(ros_env, tmp_p
     from contact_estimator.models.contact_model import ContactModel
     missing = tmp_path / 'not_yet.pt'
     est = start('estimator_lifecycle', 'contact_estimator',
-                {'model_path': str(missing), 'input_topic': '/life/measured_state', 'expected_rate': 0.0,
+                {'mode': 'trajectory', 'model_path': str(missing), 'input_topic': '/life/measured_state', 'expected_rate': 0.0,
                  'diagnostics_period': 0.2}, ros_env, tmp_path, 'est_life')
     probe = Probe(rclpy_context, prefix='/life')
     model = ContactModel.load(tiny_model)

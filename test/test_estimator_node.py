@@ -27,7 +27,7 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model, rclpy
     bag = tmp_path / 'live_bag'
     probe = Probe(rclpy_context, prefix='/pipeline_probe')
     est = start('estimator_node', 'contact_estimator',
-                {'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': TOPIC},
+                {'mode': 'trajectory', 'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': TOPIC},
                 ros_env, tmp_path, 'est')
     rec = start('recorder_node', 'contact_recorder',
                 {'output': str(bag), 'topics': ['/contact/*', '/contact_estimator/*', '/diagnostics'],
@@ -140,7 +140,7 @@ def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tin
     corrupt = tmp_path / 'corrupt.pt'
     corrupt.write_bytes(b'this is not a checkpoint')
     est = start('estimator_node', 'contact_estimator',
-                {'model_path': str(missing), 'material': 'material_3', 'input_topic': '/bad/measured_state',
+                {'mode': 'trajectory', 'model_path': str(missing), 'material': 'material_3', 'input_topic': '/bad/measured_state',
                  'descriptor_topic': '/bad/descriptor', 'diagnostics_period': 0.2,
                  'expected_rate': 0.0},   # a few probe messages, not a stream: no rate or staleness rule
                 ros_env, tmp_path, 'est_bad')
@@ -237,7 +237,7 @@ def test_descriptor_set_one_parameter_at_a_time(ros_env, tmp_path, tiny_model, r
     are > 0, then the descriptor applies. Was: each rejected while the other three were still 0."""
     from contact_estimator.models.contact_model import ContactModel
     est = start('estimator_node', 'contact_estimator',
-                {'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': '/one/measured_state',
+                {'mode': 'trajectory', 'model_path': str(tiny_model), 'material': 'material_3', 'input_topic': '/one/measured_state',
                  'diagnostics_period': 0.2, 'expected_rate': 0.0}, ros_env, tmp_path, 'est_one')
     probe = Probe(rclpy_context, prefix='/one')
     model = ContactModel.load(tiny_model)

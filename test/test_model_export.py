@@ -100,7 +100,8 @@ def test_export_command_line_and_estimator_backend_onnx(tiny_model, tmp_path, rc
 
     def node(path, backend):
         return ContactEstimatorNode(context=rclpy_context, parameter_overrides=[
-            Parameter('model_path', value=str(path)), Parameter('backend', value=backend),
+            Parameter('mode', value='trajectory'), Parameter('model_path', value=str(path)),
+            Parameter('backend', value=backend),
             Parameter('input_topic', value='/export/in'), Parameter('wrench_topic', value='/export/wrench'),
             Parameter('admissibility_topic', value='/export/adm'), Parameter('state_topic', value='/export/state'),
             Parameter('diagnostics_topic', value='/export/diag')])

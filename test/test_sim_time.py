@@ -49,7 +49,7 @@ def _run(rate, bag, model, env, tmp_path, probe):
     sim = {'use_sim_time': True}
     probe.diags.clear()
     est = start('estimator_node', 'contact_estimator',
-                dict(sim, model_path=str(model), input_topic=TOPIC, diagnostics_period=0.1, mismatch_warn=0.0),
+                dict(sim, mode='trajectory', model_path=str(model), input_topic=TOPIC, diagnostics_period=0.1, mismatch_warn=0.0),
                 env, tmp_path, f'{tag}_est')
     rec = start('recorder_node', 'contact_recorder',
                 dict(sim, output=str(out), topics=[OUT, '/clock', '/diagnostics'], discovery_period=0.1),

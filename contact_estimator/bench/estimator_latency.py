@@ -256,7 +256,7 @@ def run(quick: bool = False) -> dict:
         driver = Driver(ctx)
         try:
             est_cmd = [sys.executable, '-m', 'contact_estimator.ros.estimator_node', '--ros-args',
-                       '-p', f'model_path:={model_path}', '-p', 'material:=material_3',
+                       '-p', 'mode:=trajectory', '-p', f'model_path:={model_path}', '-p', 'material:=material_3',
                        '-p', f'input_topic:={IN_TOPIC}', '-p', f'wrench_topic:={OUT_TOPIC}',
                        '-p', 'admissibility_topic:=/bench/admissibility',
                        '-p', 'state_topic:=/bench/state', '-p', 'diagnostics_topic:=/bench/diagnostics']

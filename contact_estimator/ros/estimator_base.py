@@ -28,17 +28,26 @@ from contact_estimator.ros.estimator_core import (
     check_descriptor_value,
     describe_material,
     load_model,
+    make_mode,
     resolve_material,
     stamp_ns,
 )
-from contact_estimator.ros.estimator_params import DYNAMIC, MATERIAL_PARAMS, PARAM_BY_NAME, PARAMS, check_params
+from contact_estimator.ros.estimator_params import (
+    DYNAMIC,
+    MATERIAL_PARAMS,
+    PARAM_BY_NAME,
+    PARAMS,
+    check_params,
+    observer_settings,
+)
 from contact_estimator.ros.estimator_diagnostics import EstimatorDiagnostics
+from contact_estimator.ros.estimator_observer import ObserverIO
 from contact_estimator.ros.health import InputWatch
 from contact_estimator.ros.messages import parse_descriptor, parse_joint_state
 from contact_estimator.ros.node_runtime import declare_params
 
 # input parameter -> (message type, callback method)
-INPUTS = {'input_topic': (JointState, 'on_state')}
+INPUTS = {'input_topic': (JointState, 'on_state'), 'force_topic': (WrenchStamped, 'on_force')}
 OVERRIDABLE = (QoSPolicyKind.HISTORY, QoSPolicyKind.DEPTH, QoSPolicyKind.RELIABILITY, QoSPolicyKind.DURABILITY)
 
 
@@ -52,7 +61,7 @@ def latched_qos() -> QoSProfile:
     return QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
-class EstimatorBehaviour(EstimatorDiagnostics):
+class EstimatorBehaviour(EstimatorDiagnostics, ObserverIO):
     """One measured sample in, one estimate out (or one counted drop); diagnostics that tell the truth."""
 
     def _init_behaviour(self, active: bool):
@@ -67,6 +76,7 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         self.subs, self.pubs, self.timer, self.srv_reset, self.diag_pub = {}, {}, None, None, None
         self.watch = InputWatch(*self._now())
         self.last_progress = time.monotonic()
+        self._init_observer()
         self.add_on_set_parameters_callback(self.on_set_parameters)
         # Output messages are reused (publish serialises them at once): no per-sample allocation.
         self._out_wrench, self._out_adm = WrenchStamped(), Vector3Stamped()
@@ -93,10 +103,12 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         self.model, self.model_info, self.mode_impl = None, {}, None
         self.material, self.pending = None, ''
         self.onset.reset()
+        if self.sync is not None:
+            self.sync.reset()
 
     def _try_load(self, path: str, at_start: bool = False):
         try:
-            model, info = load_model(path, self.p['backend'])
+            model, info = load_model(path, self.p['backend'], self.p['mode'])
         except Exception as exc:  # noqa: BLE001 - any failure is a reason, not a crash
             reason = f'model not loaded: {exc}'
             if at_start or self.model is None:
@@ -104,7 +116,7 @@ class EstimatorBehaviour(EstimatorDiagnostics):
             self.get_logger().error(reason)
             return False, reason
         self.model, self.model_info, self.model_error = model, info, ''
-        self.mode_impl = MODES[self.p['mode']](model, self.p['backend'])
+        self.mode_impl = make_mode(self.p['mode'], model, self.p['backend'], observer_settings(self.p))
         self.get_logger().info(f'model loaded: {info}')
         if self.material is None and not at_start:
             # A name that only the model's table knows becomes valid now.
@@ -116,6 +128,9 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         while the explicit descriptor is incomplete), else (False, reason)."""
         try:
             label, material = resolve_material(p['material'], p, self.model)
+            refusal = self._material_refusal(material)
+            if refusal:
+                raise ValueError(refusal)
         except DescriptorPending as pending:
             self.pending = str(pending)
             if at_start and self.material is None:
@@ -195,6 +210,7 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         self.diag_pub = self.create_publisher(DiagnosticArray, p['diagnostics_topic'], 10)
         if p['state_topic']:
             self.pubs['state'] = make_pub(JointState, p['state_topic'], qos)
+        self._create_observer_outputs(make_pub, qos)
         for param in MODES[p['mode']].inputs:
             msg_type, callback = INPUTS[param]
             self.subs[param] = self._subscribe(msg_type, p[param], getattr(self, callback), input_qos(p['qos_depth']))
@@ -280,6 +296,8 @@ class EstimatorBehaviour(EstimatorDiagnostics):
         if checked is None:
             return
         values, stamp = checked
+        if self.observing:
+            return self._observe(msg.header, values, stamp, t_in)
         try:
             est = self.mode_impl.estimate(self.material, self.onset.t(stamp), values)
         except Exception as exc:  # noqa: BLE001 - counted, never fatal
@@ -324,6 +342,8 @@ class EstimatorBehaviour(EstimatorDiagnostics):
     def on_reset(self, request, response):
         self.onset.reset()
         self.stats.error.reset()
+        if self.sync is not None:
+            self.sync.reset()
         if self.mode_impl is not None:
             self.mode_impl.reset()
         response.success = True

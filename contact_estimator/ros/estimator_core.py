@@ -3,10 +3,12 @@ modes, statistics (the diagnostics rules: ros/health.py).
 
 - `load_model`: a trainer checkpoint (.pt; backends numpy, torch) or an exported .onnx (backend onnx:
   `contact-estimator export`, models/export.py).
-- `MODES`: how an estimate is made. `trajectory` (today's only mode): the model's state at
-  t = stamp - onset; the measured state is only compared with it (the mismatch signal). A mode names
-  the input topic parameters it subscribes to (`inputs`); an `observer` mode fed by measured_state and
-  applied_force would add its class here and its second input parameter to the node.
+- `MODES`: how an estimate is made. `observer` (default, ros/observer_core.py): an EKF on the
+  measured state with the applied force as input (classical LuGre, or a learned dynamics checkpoint);
+  `trajectory` (the paper's time-indexed models): the model's state at t = stamp - onset; the
+  measured state is only compared with it (the mismatch signal). A mode names the input topic
+  parameters it subscribes to (`inputs`). `load_model(path, backend, mode)` refuses a checkpoint of
+  the other mode, naming why.
 
 - `resolve_material`: an explicit descriptor (k, sigma0, mu, v_s all > 0) or a name looked up in the
   model's table, then config/materials.yaml. A descriptor that is only partly given raises
@@ -29,11 +31,14 @@ from contact_estimator.config import file_sha256
 from contact_estimator.physics.lugre import STATE_NAMES
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, load_materials, lookup
 from contact_estimator.ros.health import MISMATCH_WINDOW
+from contact_estimator.ros.observer_core import ObserverMode, ObserverSettings, load_prior
 from contact_estimator.ros.stats import RateMeter, RunningError, Window
 
 SAMPLE_DROP_REASONS = ('no_model', 'no_material', 'wrong_frame', 'malformed', 'non_finite',
-                       'out_of_range', 'out_of_order', 'duplicate', 'inference_error')
-REASONS = SAMPLE_DROP_REASONS + ('unknown_material',)
+                       'out_of_range', 'out_of_order', 'duplicate', 'inference_error', 'stale_force')
+# applied-force messages refused (observer mode): counted, the held force stays
+FORCE_REASONS = ('force_malformed', 'force_non_finite', 'force_wrong_frame', 'force_out_of_order')
+REASONS = SAMPLE_DROP_REASONS + ('unknown_material',) + FORCE_REASONS
 DEFAULT_LIMITS = {'delta': 10.0, 'v': 100.0, 'z': 1.0}
 BACKENDS = ('numpy', 'torch', 'onnx')
 
@@ -47,11 +52,18 @@ class DescriptorPending(Exception):
                          f'(it takes effect once k, sigma0, mu, v_s are all > 0)')
 
 
-def load_model(path: str, backend: str = 'numpy'):
-    """(model, info dict) or raises ValueError/FileNotFoundError with the reason. Backend onnx needs
-    an .onnx file written by `contact-estimator export`; numpy and torch a trainer checkpoint."""
+def load_model(path: str, backend: str = 'numpy', mode: str = 'trajectory'):
+    """(model, info dict) or raises ValueError/FileNotFoundError with the reason. Mode observer: no
+    path (the classical LuGre EKF) or a dynamics checkpoint. Mode trajectory: backend onnx needs an
+    .onnx file written by `contact-estimator export`; numpy and torch a trainer checkpoint."""
+    if mode == 'observer':
+        prior = load_prior(path)
+        info = {'model_path': str(path), 'method': prior.method,
+                'checkpoint_sha256': file_sha256(path)[:16] if path else '',
+                'config_hash': str(prior.checkpoint_info.get('config_hash', ''))}
+        return prior, info
     if not path:
-        raise ValueError('no model_path set')
+        raise ValueError('no model_path set (mode trajectory needs a trainer checkpoint)')
     onnx_file = str(path).endswith('.onnx')
     if backend == 'onnx':
         from contact_estimator.models.export import OnnxContactModel
@@ -63,7 +75,13 @@ def load_model(path: str, backend: str = 'numpy'):
         from contact_estimator.models.contact_model import ContactModel
         if onnx_file:
             raise ValueError(f'{path} is an exported ONNX model: set backend:=onnx to run it')
-        model = ContactModel.load(path)
+        try:
+            model = ContactModel.load(path)
+        except ValueError as exc:
+            if "'contact_estimator.dynamics'" in str(exc):
+                raise ValueError(f'{path} is a dynamics checkpoint (trainer --method dynamics): it has no '
+                                 f'time-indexed prediction; it runs in mode observer (set mode:=observer)') from None
+            raise
     info = {'model_path': str(path), 'method': model.method, 'checkpoint_sha256': file_sha256(path)[:16],
             'config_hash': str(getattr(model, 'checkpoint_info', {}).get('config_hash', ''))}
     return model, info
@@ -99,7 +117,14 @@ class TrajectoryMode:
         return est
 
 
-MODES = {'trajectory': TrajectoryMode}
+MODES = {'observer': ObserverMode, 'trajectory': TrajectoryMode}
+
+
+def make_mode(mode: str, model, backend: str, settings: ObserverSettings):
+    """The estimation mode object of a loaded model (see MODES)."""
+    if mode == 'observer':
+        return ObserverMode(model, settings)
+    return TrajectoryMode(model, backend)
 
 
 def check_descriptor_value(key: str, value: float) -> None:
@@ -253,6 +278,7 @@ class EstimatorStats:
             'received': self.received, 'estimated': self.estimated, 'dropped': dropped,
             **{f'dropped_{r}': self.counts[r] for r in SAMPLE_DROP_REASONS},
             'descriptors_unknown_material': self.counts['unknown_material'],
+            **{f'{r}_messages': self.counts[r] for r in FORCE_REASONS},
             'rejected_parameter_changes': self.rejected_parameters,
             'processing_latency_p50_us': round(proc[50], 2), 'processing_latency_p99_us': round(proc[99], 2),
             'stamp_latency_p50_us': round(lat[50], 2), 'stamp_latency_p99_us': round(lat[99], 2),

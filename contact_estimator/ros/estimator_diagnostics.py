@@ -40,7 +40,7 @@ class EstimatorDiagnostics:
         incompatible, publishers = self._incompatible_publishers()
         error = '' if self.model is not None and self.material is not None else \
             (self.model_error or self.material_error)
-        return Observation(
+        fields = dict(
             error=error, pending=self.pending, new_drops=self.stats.new_drops(),
             rate_hz=self.stats.rate.rate(clock_s), input_span_s=self.stats.rate.span(clock_s),
             silence_s=self.watch.silence(clock_s, steady_s), input_topic=self.subs['input_topic'].topic_name,
@@ -48,12 +48,18 @@ class EstimatorDiagnostics:
             clock_stopped_s=self.watch.clock_stopped_s(steady_s) if self._sim_time() else 0.0,
             nrms=tuple(self.stats.error.recent_nrms()), nrms_samples=self.stats.error.recent_count,
             incompatible=incompatible)
+        # observer mode: the NIS rule instead of the state-error rule (the estimate follows the
+        # measurement, and z is not measured), and the applied force's silence
+        fields.update(self.observer_observation())
+        return Observation(**fields)
 
     def _sim_time(self) -> bool:
         return bool(self.get_clock().ros_time_is_active)
 
     def publish_diagnostics(self):
+        self.flush_pending()
         vals = self.diagnostics_values()
+        vals.update(self.observer_values())
         if self.active:
             obs = self.observe()
             level, message = assess(self.rules, obs)

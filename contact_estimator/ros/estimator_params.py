@@ -5,21 +5,27 @@ stamp latency and the diagnostics stamp are then in simulated time) and, for eac
 read-only `qos_overrides.<topic>.subscription.{history,depth,reliability,durability}`
 (rclpy QoSOverridingOptions; set them at start-up with -p or a params file).
 """
+import math
+
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS
 from contact_estimator.ros.estimator_core import BACKENDS, DEFAULT_LIMITS, MODES, InputLimits
 from contact_estimator.ros.health import HealthRules
 from contact_estimator.ros.node_runtime import Param, check_executor, executor_param
+from contact_estimator.ros.observer_core import ForceSync, ObserverSettings
 
-__all__ = ['DYNAMIC', 'MATERIAL_PARAMS', 'NODE_NAME', 'PARAMS', 'PARAM_BY_NAME', 'check_params']
+__all__ = ['DYNAMIC', 'MATERIAL_PARAMS', 'NODE_NAME', 'PARAMS', 'PARAM_BY_NAME', 'check_params',
+           'observer_settings']
 
 NODE_NAME = 'contact_estimator'
 MATERIAL_PARAMS = ('material',) + DESCRIPTOR_KEYS
 PARAMS = [
-    Param('mode', 'trajectory', 'str',
-          "estimation mode: 'trajectory' (state at t = stamp - onset from the model; the measured state "
-          'is compared with it)'),
+    Param('mode', 'observer', 'str',
+          "estimation mode: 'observer' (an EKF on the measured state with the applied force as input: the "
+          "classical LuGre model, or the learned dynamics of model_path) | 'trajectory' (the paper's "
+          'time-indexed models: state at t = stamp - onset; the measured state is only compared with it)'),
     Param('model_path', '', 'str',
-          'trainer checkpoint (.pt), or an exported .onnx with backend onnx', dynamic=True),
+          "observer: a dynamics checkpoint (trainer --method dynamics; '' = classical LuGre EKF); "
+          'trajectory: a trainer checkpoint (.pt), or an exported .onnx with backend onnx', dynamic=True),
     Param('material', 'material_3', 'str',
           'material name (model table, then config/materials.yaml); labels an explicit descriptor',
           dynamic=True),
@@ -31,6 +37,26 @@ PARAMS = [
     Param('input_topic', '/contact/material_3/measured_state', 'str',
           'measured state (JointState); subscribed best effort, so reliable and best-effort (sensor data) '
           'publishers both match'),
+    Param('force_topic', '/contact/material_3/applied_force', 'str',
+          'observer: applied force F_ext (WrenchStamped, force.z), matched to each state sample by header '
+          'stamp (zero-order hold); subscribed best effort like input_topic'),
+    Param('force_max_age', 0.05, 'float',
+          'observer: largest age [s] of the held force at a state stamp; older (or none): the sample is '
+          'dropped as stale_force and the observer restarts from the next good one'),
+    Param('observer_channels', ['delta', 'v'], 'str[]',
+          'observer: measured channels used (subset of delta, v, z; a bristle state z is not measurable '
+          'on hardware)'),
+    Param('noise_delta', 0.0, 'float', 'observer: sensor 1 sigma of delta [m] (0 = estimated from the innovations)'),
+    Param('noise_v', 0.0, 'float', 'observer: sensor 1 sigma of v [m/s] (0 = estimated)'),
+    Param('noise_z', 0.0, 'float', 'observer: sensor 1 sigma of z [m] (0 = estimated; used if z is a channel)'),
+    Param('c_prior', 0.0, 'float',
+          'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
+    Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
+    Param('nis_window', 1.0, 'float', 'observer: NIS consistency window [s] (model-mismatch WARN)'),
+    Param('nis_alpha', 1e-3, 'float', 'observer: two-sided false-alarm probability of the NIS chi-square band'),
+    Param('error_periods', 100.0, 'float',
+          'observer: ERROR after this many expected periods without measured state or applied force '
+          '(0 = off); the observer restarts from the next sample after such a gap'),
     Param('descriptor_topic', '', 'str',
           "optional: follow the material announced on this latched DiagnosticStatus topic ('' = off; "
           'subscribed reliable, transient local)'),
@@ -43,7 +69,11 @@ PARAMS = [
     Param('qos_depth', 1000, 'int', 'history depth (KEEP_LAST) of the input subscription and the outputs'),
     Param('wrench_topic', '~/wrench', 'str', 'estimate output (WrenchStamped)'),
     Param('admissibility_topic', '~/admissibility', 'str', 'cone flag + margin output (Vector3Stamped)'),
-    Param('state_topic', '~/state', 'str', "predicted state output (JointState; '' = off)"),
+    Param('state_topic', '~/state', 'str', "predicted / estimated state output (JointState; '' = off)"),
+    Param('wrench_sigma_topic', '~/wrench_sigma', 'str',
+          "observer: 1 sigma of the wrench (WrenchStamped: force.z = sd F_n, force.x = sd F_t; '' = off)"),
+    Param('observer_topic', '~/observer', 'str',
+          "observer: damping estimate, its 1 sigma, cone probability, NIS (Float64MultiArray; '' = off)"),
     Param('diagnostics_topic', '/diagnostics', 'str', 'DiagnosticArray output'),
     Param('diagnostics_period', 1.0, 'float', 'diagnostics period [s] (steady time, also under use_sim_time)'),
     Param('expected_rate', 100.0, 'float',
@@ -73,5 +103,20 @@ def check_params(p: dict):
     check_executor(p['executor'])
     if p['diagnostics_period'] <= 0:
         raise ValueError('parameter diagnostics_period must be > 0')
-    rules = HealthRules(p['expected_rate'], p['stale_periods'], p['min_rate_ratio'], p['mismatch_warn'])
+    if p['mode'] == 'observer':
+        if p['backend'] != 'numpy':
+            raise ValueError(f'parameter backend {p["backend"]!r} applies to mode trajectory; the observer '
+                             f'runs in numpy (backend numpy)')
+        observer_settings(p)
+        ForceSync(p['force_max_age'])
+    rules = HealthRules(p['expected_rate'], p['stale_periods'], p['min_rate_ratio'], p['mismatch_warn'],
+                        p['error_periods'] if p['mode'] == 'observer' else 0.0)
     return InputLimits(p['max_abs_delta'], p['max_abs_v'], p['max_abs_z']), rules
+
+
+def observer_settings(p: dict) -> ObserverSettings:
+    """The observer's settings from the parameters (ValueError naming a bad one)."""
+    restart = p['error_periods'] / p['expected_rate'] if p['expected_rate'] > 0 and p['error_periods'] > 0 \
+        else math.inf
+    return ObserverSettings(tuple(p['observer_channels']), {c: p[f'noise_{c}'] for c in ('delta', 'v', 'z')},
+                            p['c_prior'], p['c_prior_std'], p['nis_window'], p['nis_alpha'], restart)

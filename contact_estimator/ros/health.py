@@ -4,6 +4,8 @@ Levels of diagnostic_msgs/DiagnosticStatus; the level is that of the first rule 
 message joins the notes of every rule that holds:
 
   ERROR (2)  no model or no material: the reason (every input is dropped as no_model / no_material).
+             Observer mode, `error_periods` > 0: no measured state, or no applied force, for
+             `error_periods` / `expected_rate` seconds (the observer restarts from the next sample).
   STALE (3)  `expected_rate` > 0 and no input for `stale_periods` / `expected_rate` seconds: since the
              last input, or since the node started (was activated) when none came yet. Measured in
              the node's clock (simulated time under use_sim_time); when that clock itself stops (no
@@ -13,7 +15,10 @@ message joins the notes of every rule that holds:
              has come for `RATE_JUDGED_AFTER_S`); model mismatch: the recent normalised RMS error
              |measured - predicted| / |measured| of a channel (over the last `MISMATCH_WINDOW`
              estimates, judged from `MISMATCH_MIN_SAMPLES` on) above `mismatch_warn`; a publisher
-             of an input topic whose QoS is incompatible (no message of it arrives).
+             of an input topic whose QoS is incompatible (no message of it arrives); observer mode:
+             model mismatch: the normalised innovation squared summed over the last `nis_window` s
+             outside its two-sided chi-square band (alpha `nis_alpha`, dof = the scalar measurements
+             in the window) at the newest estimate (observer/nis.py NISMonitor).
   OK (0)     'estimating (R Hz)'.
 
 `expected_rate` 0 turns the rate and staleness rules off (event-driven input); `mismatch_warn` 0
@@ -21,7 +26,7 @@ turns the mismatch rule off.
 """
 import math
 from dataclasses import dataclass, field
-from typing import Mapping, Sequence, Tuple
+from typing import Mapping, Optional, Sequence, Tuple
 
 OK, WARN, ERROR, STALE = 0, 1, 2, 3          # diagnostic_msgs/DiagnosticStatus levels
 LEVEL_NAMES = {OK: 'OK', WARN: 'WARN', ERROR: 'ERROR', STALE: 'STALE'}
@@ -38,16 +43,25 @@ class HealthRules:
     stale_periods: float = 50.0
     min_rate_ratio: float = 0.8
     mismatch_warn: float = 0.4
+    error_periods: float = 0.0          # observer mode: ERROR after this many periods without input (0: off)
 
     def __post_init__(self):
         checks = (('expected_rate', self.expected_rate >= 0), ('stale_periods', self.stale_periods > 0),
-                  ('min_rate_ratio', 0 <= self.min_rate_ratio <= 1), ('mismatch_warn', self.mismatch_warn >= 0))
+                  ('min_rate_ratio', 0 <= self.min_rate_ratio <= 1), ('mismatch_warn', self.mismatch_warn >= 0),
+                  ('error_periods', self.error_periods >= 0))
         for name, ok in checks:
             value = getattr(self, name)
             if not (math.isfinite(value) and ok):
                 bound = {'expected_rate': '>= 0', 'stale_periods': '> 0', 'min_rate_ratio': 'in [0, 1]',
-                         'mismatch_warn': '>= 0'}[name]
+                         'mismatch_warn': '>= 0', 'error_periods': '>= 0'}[name]
                 raise ValueError(f'parameter {name} must be finite and {bound}, got {value!r}')
+
+    @property
+    def error_after_s(self) -> float:
+        """Seconds without input after which the status is ERROR (inf: rule off)."""
+        if self.expected_rate > 0 and self.error_periods > 0:
+            return self.error_periods / self.expected_rate
+        return math.inf
 
     @property
     def stale_after_s(self) -> float:
@@ -98,6 +112,20 @@ class Observation:
     nrms: Sequence[float] = ()                       # recent normalised RMS error per channel
     nrms_samples: int = 0
     incompatible: Mapping[str, str] = field(default_factory=dict)   # topic -> QoS policy
+    force_topic: str = ''                            # observer mode: the applied-force input
+    force_silence_s: float = 0.0
+    nis: Optional[Tuple[float, int, float, float, float]] = None   # (sum, dof, lo, hi, window s) when out of band
+
+
+def _silence_error(rules: HealthRules, obs: Observation) -> str:
+    after = rules.error_after_s
+    silent = [(topic, s) for topic, s in ((obs.input_topic, obs.silence_s), (obs.force_topic, obs.force_silence_s))
+              if topic and s >= after]
+    if not silent:
+        return ''
+    return ('no input on ' + ', '.join(f'{topic} for {s:.1f} s' for topic, s in silent)
+            + f' (ERROR after {after:g} s = error_periods / expected_rate; the observer restarts from the '
+              f'next sample)')
 
 
 def _stale_note(rules: HealthRules, obs: Observation) -> str:
@@ -129,6 +157,10 @@ def _warn_notes(rules: HealthRules, obs: Observation) -> list:
         if high:
             notes.append(f'model mismatch: recent normalised RMS error {", ".join(high)} > '
                          f'{rules.mismatch_warn:g} (last {obs.nrms_samples} estimates)')
+    if obs.nis is not None:
+        total, dof, lo, hi, window = obs.nis
+        notes.append(f'model mismatch: normalised innovation squared {total:.1f} over the last {window:g} s '
+                     f'(dof {dof}) outside its chi-square band [{lo:.1f}, {hi:.1f}]')
     for topic, policy in sorted(obs.incompatible.items()):
         notes.append(f'a publisher of {topic} offers incompatible QoS ({policy}): its messages do not '
                      f'arrive (see qos_overrides.{topic}.subscription.*)')
@@ -141,6 +173,9 @@ def assess(rules: HealthRules, obs: Observation) -> Tuple[int, str]:
     notes = _warn_notes(rules, obs)
     if obs.error:
         return ERROR, '; '.join([obs.error] + ([stale] if stale else []) + notes)
+    silent = _silence_error(rules, obs)
+    if silent:
+        return ERROR, '; '.join([silent] + notes)
     if stale:
         return STALE, '; '.join([stale] + notes)
     if notes:

@@ -1,0 +1,42 @@
+"""Helpers of the observer-mode node tests: a forcing-shift contact bag (a push no model was trained
+on: contact starting mid-stream, other offset, amplitudes and frequencies up to 2.8 Hz), and an
+in-process probe that collects every output of the estimator in observer mode."""
+from contact_estimator.data.contact_bag import write_contact_bag
+from contact_estimator.data.series import ContactData
+from contact_estimator.physics.forcing import Forcing
+from contact_estimator.physics.pushes import Onset
+from node_helpers import Probe
+from observer_helpers import stream
+
+SHIFT = Onset(Forcing(90.0, ((60.0, 0.45, 0.3), (35.0, 1.9, 1.0), (15.0, 2.8, 2.0))), 0.5)
+
+
+def shift_bag(tmp_path, name: str, t_end: float, seed: int):
+    """(bag dir, MaterialSeries with truth, per-channel noise std) of `name` under SHIFT, sigma 0.01."""
+    s, std = stream(name, forcing=SHIFT, t_end=t_end, seed=seed)
+    bag = write_contact_bag(tmp_path / f'shift_{name}', ContactData([s], source={'kind': 'test', 'push': 'shift'}))
+    return bag, s, std
+
+
+def replay_params(bag, name: str, rate: float) -> dict:
+    topics = [f'/contact/{name}/measured_state', f'/contact/{name}/applied_force']
+    return {'source': 'bag', 'bag_path': str(bag), 'rate': rate, 'include_topics': topics,
+            'wait_for_subscribers': [f'{t}=1' for t in topics], 'wait_timeout': 30.0, 'linger': 0.5}
+
+
+class ObserverProbe(Probe):
+    """Probe plus the observer's outputs (~/wrench_sigma, ~/observer) and the input stamps' order."""
+
+    def __init__(self, context):
+        super().__init__(context, prefix='/observer_probe')
+        from geometry_msgs.msg import WrenchStamped
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        from std_msgs.msg import Float64MultiArray
+        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+        self.sigma, self.observer = [], []
+        self.node.create_subscription(WrenchStamped, f'{self.target}/wrench_sigma', self.sigma.append, qos)
+        self.node.create_subscription(Float64MultiArray, f'{self.target}/observer', self.observer.append, qos)
+
+    def outputs_matched(self) -> bool:
+        return bool(self.node.count_publishers(f'{self.target}/wrench')) and \
+            bool(self.node.count_publishers(f'{self.target}/observer'))
