@@ -9,18 +9,28 @@ from node_helpers import read_rosbags, stamps_of
 
 
 def test_demo_live_part_with_given_model(ros_env, tmp_path, tiny_model):
-    """`contact-estimator demo --model M`: generate -> replay/estimator/recorder -> summary, rc 0.
-    (The training step of the demo is the trainer's own, tested with the models.)"""
+    """`contact-estimator demo --model M --dynamics-model D`: generate -> unseen-push bag ->
+    replay/estimators (observer + trajectory)/recorder -> summary, rc 0. (The training steps of the
+    demo are the trainer's own, tested with the models.)"""
+    from contact_estimator.models.dynamics import save_dynamics
+    from observer_helpers import tiny_dynamics
+    model, _, series, cfg = tiny_dynamics()
+    dyn = save_dynamics(tmp_path / 'dyn.pt', model, cfg, [x.material for x in series])
     out = tmp_path / 'demo'
     proc = subprocess.run([sys.executable, '-m', 'contact_estimator.demo', '--model', str(tiny_model),
-                           '--rate', '4', '--out', str(out)], env=ros_env, capture_output=True, text=True,
-                          timeout=240)
+                           '--dynamics-model', str(dyn), '--rate', '4', '--out', str(out)], env=ros_env,
+                          capture_output=True, text=True, timeout=240)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     summary = yaml.safe_load((out / 'summary.json').read_text())
-    assert summary['messages_in'] == 501 and summary['estimates_out'] == 501
-    assert summary['one_estimate_per_input'] and summary['matched_with_truth'] == 501
-    assert summary['model_trained_in_this_run'] is False and 'not trained here' in proc.stdout
+    assert summary['messages_in'] == 601 and summary['estimates_out'] == 601
+    assert summary['trajectory_estimates_out'] == 601
+    assert summary['one_estimate_per_input'] and summary['matched_with_truth'] == 601
+    assert summary['models_trained_in_this_run'] == {'trajectory': False, 'dynamics': False}
+    assert 'no training in this run' in proc.stdout
     assert np.isfinite(summary['force_mae_n']) and 0.0 <= summary['admissible_share'] <= 1.0
+    # the observer beats raw k*delta_meas on a push no model saw; the time-indexed model cannot see it
+    assert summary['force_mae_n'] < 0.5 * summary['raw_mae_n'] < summary['trajectory_mae_n']
+    assert 'F_n MAE             observer' in proc.stdout
     # The summary's MAE is the one computed independently from the recorded bag with rosbags.
     from geometry_msgs.msg import WrenchStamped
     from rclpy.serialization import deserialize_message

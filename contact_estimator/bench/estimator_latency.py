@@ -49,11 +49,15 @@ def echo_main(events: bool = False) -> int:
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
     pub = node.create_publisher(WrenchStamped, OUT_TOPIC, qos)
 
+    spent = []
+
     def on_state(msg):
+        t0 = time.perf_counter_ns()
         out = WrenchStamped()
         out.header = msg.header
         out.wrench.force.z = msg.position[0] if msg.position else 0.0
         pub.publish(out)
+        spent.append((time.perf_counter_ns() - t0) * 1e-3)
 
     node.create_subscription(JointState, IN_TOPIC, on_state, qos)
     print('echo ready', flush=True)
@@ -69,6 +73,8 @@ def echo_main(events: bool = False) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
+        if spent:     # the callback's own time (bench/estimator_observer.py reads it from the log)
+            print(f'echo callback us p50 {np.percentile(spent, 50):.2f} p99 {np.percentile(spent, 99):.2f}', flush=True)
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
