@@ -94,6 +94,7 @@ class EstimatorBehaviour(EstimatorDiagnostics, ObserverIO):
         except ValueError as exc:
             return str(exc)
         self.configured = True
+        self._configure_observer()
         self._try_load(self.p['model_path'], at_start=True)
         self._try_material(self.p, at_start=True)
         return self.model_error or self.material_error

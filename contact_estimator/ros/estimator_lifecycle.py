@@ -50,6 +50,7 @@ class ContactEstimatorLifecycleNode(EstimatorBehaviour, LifecycleNode):
         result = super().on_activate(state)      # enables the lifecycle publishers
         self.active = True
         self.watch.restart(*self._now())
+        self.force_watch.restart(*self._now())
         self.stats.rate.reset()
         self.get_logger().info('active: estimating')
         return result

@@ -26,8 +26,7 @@ class ObserverIO:
     """Mixed into EstimatorBehaviour (which holds p, stats, mode_impl, material, pubs, onset)."""
 
     def _init_observer(self) -> None:
-        self.observing = self.p['mode'] == 'observer'
-        self.sync = ForceSync(self.p['force_max_age']) if self.observing else None
+        self._configure_observer()
         self.force_watch = InputWatch(*self._now())
         self.forces_received = 0
         self.update_us = Window(self.p['latency_window'])
@@ -37,6 +36,11 @@ class ObserverIO:
         arr.layout.dim = [MultiArrayDimension(label=','.join(OBSERVER_FIELDS), size=len(OBSERVER_FIELDS),
                                               stride=len(OBSERVER_FIELDS))]
         self._out_obs = arr
+
+    def _configure_observer(self) -> None:
+        """Mode and force matching from the (checked) parameters: at start-up and at configure."""
+        self.observing = self.p['mode'] == 'observer'
+        self.sync = ForceSync(self.p['force_max_age']) if self.observing else None
 
     def _create_observer_outputs(self, make_pub, qos) -> None:
         if not self.observing:

@@ -244,6 +244,8 @@ class ObserverMode:
 
     def restart(self) -> None:
         """The next sample restarts the filter from its measurement; the damping estimate is kept."""
+        if self.t_prev is None:
+            return
         if self.filter is not None and self.filter.x is not None:
             self.theta = list(self.filter.x[3:])
         self.t_prev = None
