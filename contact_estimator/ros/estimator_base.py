@@ -249,7 +249,8 @@ class EstimatorBehaviour(EstimatorDiagnostics, ObserverIO):
 
     def _log_started(self, what: str) -> None:
         self.get_logger().info(
-            f'{what} {self.p["input_topic"]} -> {self.resolve_topic_name(self.p["wrench_topic"])}, '
+            f'{what} {self.p["input_topic"]}{" + " + self.p["force_topic"] if self.observing else ""} -> '
+            f'{self.resolve_topic_name(self.p["wrench_topic"])}, '
             f'{self.resolve_topic_name(self.p["admissibility_topic"])}; mode={self.p["mode"]} '
             f'backend={self.p["backend"]} model={self.model_info.get("method", "NONE")} '
             f'material={self.material_label or "NONE"}')
