@@ -159,7 +159,7 @@ def test_service_events_recorded_and_replayed(ros_env, tmp_path, rclpy_context):
     rosbag2 Jazzy writes for them, and a replay of that bag records the same bytes again."""
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
-    from rclpy.qos import qos_profile_services_default
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
     from rclpy.service_introspection import ServiceIntrospectionState
     from std_srvs.srv import SetBool
 
@@ -176,8 +176,13 @@ def test_service_events_recorded_and_replayed(ros_env, tmp_path, rclpy_context):
     srv = node.create_service(SetBool, service, on_request)
     client = node.create_client(SetBool, service)
     for endpoint in (srv, client):
-        endpoint.configure_introspection(node.get_clock(), qos_profile_services_default,
-                                         ServiceIntrospectionState.CONTENTS)
+        # Transient local (the recorder then subscribes latched): with the default volatile events,
+        # a call made before the recorder's reader had matched both event writers lost the first
+        # event under load (7 of 8 recorded).
+        endpoint.configure_introspection(
+            node.get_clock(), QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                                         durability=DurabilityPolicy.TRANSIENT_LOCAL),
+            ServiceIntrospectionState.CONTENTS)
     out = tmp_path / 'srv_rec'
     rec = start('recorder_node', 'contact_recorder',
                 {'output': str(out), 'topics': ['/probe/*'], 'discovery_period': 0.2, 'progress_period': 0.2},
