@@ -45,7 +45,9 @@ def state_dicts_equal(path_a: Path, path_b: Path) -> bool:
 
 
 def synthetic_results(mae, viol, zs_gap, ude_err, seeds=(0, 1, 2)):
-    """results.json-shaped dict from per-(density, scope, method) values (noise 0.01, paper coll)."""
+    """results.json-shaped dict from per-(density, scope, method) values (noise 0.01, paper coll):
+    δ-MAE `value`, F_n-MAE 100 × value, zero-shot δ-MAE value × (1 + zs_gap), per seed jittered
+    by ±1 %."""
     cfg = load_yaml('study')
     cfg['materials'] = [m.to_dict() for m in load_materials()]
     recs = []
@@ -61,6 +63,8 @@ def synthetic_results(mae, viol, zs_gap, ude_err, seeds=(0, 1, 2)):
         for i, seed in enumerate(seeds):
             jitter = 1 + 0.01 * (i - 1)
             rec(density, scope, method, coll, 'mae_delta', value * jitter, seed)
+            rec(density, scope, method, coll, 'mae_f_n', 100 * value * jitter, seed)
+            rec(density, scope, method, coll, 'zs_mae_delta', value * jitter * (1 + zs_gap), seed)
             rec(density, scope, method, coll, 'violation_rate', viol.get(method, 0.01) * jitter, seed)
             rec(density, scope, method, coll, 'violation_rate_truth', 0.002, seed)
             rec(density, scope, method, coll, 'zs_gap_nmae_delta', zs_gap, seed)

@@ -1,4 +1,5 @@
-"""The verdict rules of the paper's five claims and the fit diagnostics, on constructed results."""
+"""The verdict rules of the paper's claims (the abstract's headline numbers and the sections'
+bands) and the fit diagnostics, on constructed results."""
 from study_support import grid, synthetic_results
 
 from contact_estimator.study.report import build_report
@@ -6,9 +7,12 @@ from contact_estimator.study.results import Results
 from contact_estimator.study.verdicts import diagnostics, verdicts
 
 PAPER_LIKE = grid({('dense', 'interp'): {'data': 1.0, 'pinn': 0.95, 'pinn_penalty': 0.97},
-                   ('sparse', 'interp'): {'data': 2.0, 'pinn': 1.4, 'pinn_penalty': 1.45},
+                   ('sparse', 'interp'): {'data': 2.0, 'pinn': 1.1, 'pinn_penalty': 1.15},
                    ('dense', 'extrap'): {'data': 3.0, 'pinn': 3.0, 'pinn_penalty': 3.05},
                    ('sparse', 'extrap'): {'data': 4.0, 'pinn': 4.1, 'pinn_penalty': 4.1}})
+
+
+UDE_OK = {'train': 0.05, 'zero_shot': 0.12}
 
 
 def statuses(res):
@@ -18,13 +22,18 @@ def statuses(res):
 def test_paper_like_numbers_reproduce_every_claim():
     res = synthetic_results(PAPER_LIKE, {'data': 0.03, 'pinn': 0.02, 'pinn_penalty': 0.007},
                             zs_gap=0.03, ude_err={'train': 0.05, 'zero_shot': 0.12})
-    assert statuses(res) == {'sparse': 'reproduced', 'penalty': 'reproduced',
-                             'zero_shot': 'reproduced', 'extrap': 'reproduced',
-                             'ude': 'reproduced'}
+    assert statuses(res) == {'sparse': 'reproduced', 'force': 'reproduced',
+                             'penalty': 'reproduced', 'hard': 'not measured',
+                             'zero_shot_gain': 'reproduced', 'zero_shot': 'reproduced',
+                             'extrap': 'reproduced', 'ude': 'reproduced'}
     # penalty: (0.02 - 0.007) / 0.02 = 65 % reduction appears in the measured text
     pen = next(v for v in verdicts(Results(res)) if v.claim == 'penalty')
     assert '65.0 %' in pen.measured
-    assert 'reproduced' in build_report(res)
+    # force: (2.0 - 1.1) / 2.0 = 45 % F_n reduction (sparse), against the paper's 53 %
+    force = next(v for v in verdicts(Results(res)) if v.claim == 'force')
+    assert force.ours.startswith('up to 45.0 %') and '53 %' in force.paper
+    report = build_report(res)
+    assert 'reproduced' in report and report.count('Measured:') == 8 and 'n/a' not in report
 
 
 def test_opposite_numbers_refute_every_claim():
@@ -34,8 +43,14 @@ def test_opposite_numbers_refute_every_claim():
                      ('sparse', 'extrap'): {'data': 4.0, 'pinn': 2.0, 'pinn_penalty': 2.0}})
     res = synthetic_results(opposite, {'data': 0.03, 'pinn': 0.02, 'pinn_penalty': 0.025},
                             zs_gap=0.6, ude_err={'train': 0.5, 'zero_shot': 0.9})
-    assert statuses(res) == {'sparse': 'refuted', 'penalty': 'refuted', 'zero_shot': 'refuted',
-                             'extrap': 'refuted', 'ude': 'refuted'}
+    data_zs = {(r['density'], r['scope'], r['seed']): r['value'] for r in res['records']
+               if r['metric'] == 'zs_mae_delta' and r['method'] == 'data'}
+    for r in res['records']:          # physics transfers worse to the unseen materials
+        if r['metric'] == 'zs_mae_delta' and r['method'] != 'data':
+            r['value'] = 1.5 * data_zs[(r['density'], r['scope'], r['seed'])]
+    assert statuses(res) == {'sparse': 'refuted', 'force': 'refuted', 'penalty': 'refuted',
+                             'hard': 'not measured', 'zero_shot_gain': 'refuted',
+                             'zero_shot': 'refuted', 'extrap': 'refuted', 'ude': 'refuted'}
 
 
 def test_in_between_numbers_are_partly():
@@ -83,3 +98,19 @@ def test_fit_diagnostics_flag_one_failed_seed_that_the_mean_hides():
         if r['metric'] == 'nmae_delta':
             r['value'] = 0.05
     assert diagnostics(Results(res)).startswith('Every model fits')
+
+
+def test_hard_cone_verdict_reads_its_cost_against_the_penalty_and_its_violations():
+    mae = dict(PAPER_LIKE)
+    for (d, s) in (('dense', 'interp'), ('sparse', 'interp'), ('dense', 'extrap'), ('sparse', 'extrap')):
+        mae[(d, s, 'pinn_hard', 'paper')] = mae[(d, s, 'pinn_penalty')] * (1.3 if d == 'sparse' else 1.0)
+    viol = {'data': 0.03, 'pinn': 0.02, 'pinn_penalty': 0.007, 'pinn_hard': 0.0}
+    hard = next(v for v in verdicts(Results(synthetic_results(mae, viol, 0.03, UDE_OK)))
+                if v.claim == 'hard')
+    assert hard.status == 'reproduced' and '+30.0 %' in hard.ours and '0.00 %' in hard.ours
+    for key in list(mae):                           # as good as the penalty: refuted
+        if key[2] == 'pinn_hard':
+            mae[key] = mae[key[:3][:2] + ('pinn_penalty',)]
+    hard = next(v for v in verdicts(Results(synthetic_results(mae, viol, 0.03, UDE_OK)))
+                if v.claim == 'hard')
+    assert hard.status == 'refuted'

@@ -9,6 +9,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+from contact_estimator.study.format import LEARNED
 from contact_estimator.study.metrics import mean_std
 
 SCHEMA = 'contact_estimator.study/1'
@@ -146,8 +147,8 @@ class Results:
     def has(self, cond, method, coll) -> bool:
         return bool(self.values(cond, method, coll, 'mae_delta'))
 
-    def variants(self, methods=('data', 'pinn', 'pinn_penalty')):
-        """(method, collocation) pairs present in the records, in table order."""
+    def variants(self, methods=LEARNED):
+        """(method, collocation) pairs of `methods` present in the records, in table order."""
         present = {(k[3], k[4]) for k in self.index}
         out = []
         for m in methods:

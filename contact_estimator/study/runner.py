@@ -47,6 +47,7 @@ class StudyPlan:
     cells: List[dict]
     todo: List[dict]
     results: dict
+    data: object = None           # data.series.ContactData: the noise-free ground truth
 
     @property
     def path(self) -> Path:
@@ -107,13 +108,28 @@ def plan_study(cfg: dict, out_dir, log=print) -> StudyPlan:
                                    materials=[m.to_dict() for m in materials]),
                     'versions': versions(), 'grid_cells': [c['id'] for c in cells]})
     done = {cid for cid, info in results['cells'].items() if info.get('status') == 'ok'}
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    data = synthetic_contact_data(materials, dataset_cfg, noise_sigma=0.0)
+    results['truth'] = truth_summary(data)
     return StudyPlan(cfg, out_dir, chash, training_cfg, dataset_cfg, materials, cells,
-                     [c for c in cells if c['id'] not in done], results)
+                     [c for c in cells if c['id'] not in done], results, data)
+
+
+def truth_summary(data) -> dict:
+    """What the report says about the ground truth: per material the share of samples with
+    δ < 0 (loss of contact) and the time span of those samples, with the mass of the data."""
+    share, span = {}, []
+    for mat, series in zip(data.materials, data.series):
+        neg = series.true_state[:, 0] < 0
+        share[mat.name] = round(float(neg.mean()), 4)
+        if neg.any():
+            span += [float(series.t[neg].min()), float(series.t[neg].max())]
+    return {'mass': data.mass, 'delta_negative_share': share,
+            'delta_negative_t': [round(min(span), 3), round(max(span), 3)] if span else []}
 
 
 def make_payload(plan: StudyPlan, device: str) -> CellPayload:
-    from contact_estimator.data.synthetic import synthetic_contact_data
-    data = synthetic_contact_data(plan.materials, plan.dataset_cfg, noise_sigma=0.0)
+    data = plan.data
     return CellPayload(cfg=plan.cfg, data=data, dataset_cfg=plan.dataset_cfg,
                        training_cfg=plan.training_cfg, config_hash=plan.config_hash, device=device)
 

@@ -1,0 +1,70 @@
+"""The run section of the report: cells done and missing, wall times, where and with what code
+the cells were trained."""
+from contact_estimator.study.results import Results
+
+
+class CellCounts:
+    """The cells of a results.json: done, and missing from its grid."""
+
+    def __init__(self, results: dict):
+        cells = results.get('cells') or {}
+        self.ok = [c for c in cells.values() if c.get('status') == 'ok']
+        self.grid = results.get('grid_cells') or []
+        self.missing = [c for c in self.grid if (cells.get(c) or {}).get('status') != 'ok']
+
+    def provenance(self) -> str:
+        """'commit, code hash (n cells)' of the cells, sorted."""
+        keys = {(x.get('git_commit'), x.get('code_hash')) for x in self.ok}
+        counts = {k: sum(1 for x in self.ok if (x.get('git_commit'), x.get('code_hash')) == k)
+                  for k in keys}
+        return ', '.join(f'{c} ({n} cells)' for c, n in sorted(counts.items(),
+                                                                key=lambda kv: str(kv[0])))
+
+
+def run_log_text(runs) -> str:
+    return ''.join(f'; run {i + 1}: {r["ok"]} cells in {r["wall_s"] / 60:.1f} min on {r["workers"]} '
+                   f'worker(s) ({r["ok"] / max(r["wall_s"] / 60, 1e-9):.1f} cells/min)'
+                   for i, r in enumerate(runs or []))
+
+
+def stage1_text(results: dict) -> str:
+    """The shared stage 1: how many stage-1 trainings the run made, the stage-1 seconds it would
+    have spent training it in every cell, and what it spent."""
+    s1 = results.get('stage1') or {}
+    if not s1:
+        return ''
+    return (f'- Stage 1 (data-only pretraining) shared per (condition, seed): {s1.get("trained", 0)} '
+            f'stage-1 trainings for {s1.get("forked", 0)} cells; stage-1 time '
+            f'{s1.get("seconds", 0) / 60:.1f} min, against {s1.get("unshared_seconds", 0) / 60:.1f} '
+            'min had every cell trained its own (the sum of each cell\'s stage-1 time)')
+
+
+def run_lines(results: dict, R: Results, counts: CellCounts) -> list:
+    cfg, grid = R.cfg, R.cfg.get('grid') or {}
+    missing = counts.missing
+    wall = sum(c.get('wall_s', 0) for c in counts.ok)
+    vers = results.get('versions') or {}
+    lines = [
+        '## Run', '',
+        f'- Study config hash `{results.get("config_hash")}`'
+        + (' — **quick preset (smoke run, not for conclusions)**' if cfg.get('quick') else ''),
+        f'- Grid: densities {grid.get("densities")}, noise σ {grid.get("noise")}, scopes '
+        f'{grid.get("scopes")}, methods {grid.get("methods")}, collocation '
+        f'{grid.get("collocation")}, seeds {grid.get("seeds")}; UDE conditions '
+        f'{(cfg.get("ude") or {}).get("conditions")}',
+        '- Single-seed numbers are shown without ± (no spread to report).' if len(R.seeds) < 2 else
+        '- Spread: ± is the sample std over the seeds of a cell.',
+        f'- Cells: {len(counts.ok)} done, {len(missing)} of this grid missing or failed'
+        + (f' ({", ".join(missing[:10])}{"…" if len(missing) > 10 else ""})' if missing else '')
+        + f'; summed cell wall time {wall / 60:.1f} min' + run_log_text(results.get('runs')),
+    ]
+    s1 = stage1_text(results)
+    if s1:
+        lines.append(s1)
+    lines += [
+        '- Cells trained at (git commit, models-code hash): ' + counts.provenance(),
+        f'- Training preset: {(cfg.get("training") or {}).get("preset")}; versions: '
+        + ', '.join(f'{k} {v}' for k, v in vers.items()),
+        '',
+    ]
+    return lines
