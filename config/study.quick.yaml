@@ -6,7 +6,7 @@ grid:
   densities: [sparse]
   noise: [0.01]
   scopes: [interp, extrap]
-  methods: [data, pinn, pinn_penalty]
+  methods: [data, pinn, pinn_penalty, pinn_hard]
   collocation: [paper]
   seeds: [0]
 ude:

@@ -10,7 +10,7 @@ grid:
   densities: [dense, sparse]
   noise: [0.01, 0.02]
   scopes: [interp, extrap]
-  methods: [data, pinn, pinn_penalty]
+  methods: [data, pinn, pinn_penalty, pinn_hard]
   # Collocation options for the physics methods (data-only has none): `paper` = residuals at the
   # training timestamps only; `dense` = also at every unlabeled timestamp of every material.
   collocation: [paper, dense]
@@ -45,6 +45,10 @@ figures:
   dpi: 120
 
 workers: 2                 # cells at once on this machine (embedded Ray CPUs / local processes), 1 torch thread each
+# Stage 1 (data-only pretraining) is the same for every method and collocation of one (density,
+# noise, scope, seed): train it once per such group and continue every cell of it from the result
+# (bit-identical to training it in each cell; false: every cell trains its own, as before).
+share_stage1: true
 gpu_share: 0.5             # with --device cuda: the share of a GPU each cell asks Ray for
 label: null                # a line shown at the top of report.md (variants set it)
 dataset_config: null       # a variant/overrides file of config/dataset.yaml (null: the default)

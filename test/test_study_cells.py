@@ -25,7 +25,7 @@ def test_cells_run_seed_by_seed_with_the_ude_first_and_unique_ids():
     cfg = study.load_study_config()
     cells = study.expand_cells(cfg)
     ids = [c['id'] for c in cells]
-    assert len(ids) == len(set(ids)) == 126
+    assert len(ids) == len(set(ids)) == 174     # 8 conditions x 7 variants x 3 seeds + 6 UDE
     seeds = [c['seed'] for c in cells]
     assert seeds == sorted(seeds)                      # an interrupted run holds whole seeds
     first = [c for c in cells if c['seed'] == 0]
@@ -47,7 +47,7 @@ def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
 def test_list_cells_prints_the_grid(tmp_path, capsys):
     assert study.main(['--quick', '--list-cells', '--out', str(tmp_path)]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[-1] == f'7 cells, 0 done in {tmp_path}'
+    assert out[-1] == f'9 cells, 0 done in {tmp_path}'
     assert out[0] == 'sparse_n0.01_interp_ude_paper_s0'
 
 

@@ -46,7 +46,7 @@ def test_quick_study_on_two_nodes_matches_the_embedded_run(quick_study, tmp_path
         rows = inet_sockets([os.getpid()] + descendants(os.getpid()))
         assert len(rows) > 20 and off_loopback(rows) == []
         worker_ids = {w.node_id for w in workers}
-    assert (summary.ok, summary.failed, summary.workers) == (7, 0, 2)
+    assert (summary.ok, summary.failed, summary.workers) == (9, 0, 2)
     res = json.loads((out / 'results.json').read_text())
     used = {info['worker']['node_id'] for info in res['cells'].values()}
     assert len(used) == 2 and used == worker_ids          # both raylets ran cells, not the head

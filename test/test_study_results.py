@@ -33,7 +33,8 @@ def cells():
 
 
 def test_quick_study_covers_every_cell_of_its_grid(results, cells):
-    assert len(cells) >= 7 and {c['method'] for c in cells} == {'data', 'pinn', 'pinn_penalty', 'ude'}
+    assert len(cells) >= 9 and {c['method'] for c in cells} == {'data', 'pinn', 'pinn_penalty',
+                                                             'pinn_hard', 'ude'}
     assert {c['scope'] for c in cells} == {'interp', 'extrap'}
     assert results['failures'] == {}
     assert results['config']['quick'] is True and results['versions']['torch']

@@ -1,9 +1,15 @@
-"""One cell of the study, wherever it runs (a Ray worker on any node, a local process, in-process).
+"""One cell of the study, wherever it runs (a Ray worker on any node, a local process, in-process),
+and the shared stage 1 of a group of cells.
 
-A cell depends only on its arguments: the cell dict and a `CellPayload` (the study config, the
-noise-free ground truth, the resolved dataset and training configs), never on the worker's working
-directory or on files only the head has. What it produces comes back in a `CellOutcome`: metric
-records, figure arrays and the trained model's checkpoint (bytes); the head writes the files.
+A cell depends only on its arguments: the cell dict, a `CellPayload` (the study config, the
+noise-free ground truth, the resolved dataset and training configs) and optionally the
+`Stage1Outcome` of its group, never on the worker's working directory or on files only the head
+has. What it produces comes back in a `CellOutcome`: metric records, figure arrays and the trained
+model's checkpoint (bytes); the head writes the files.
+
+Stage 1 (data-only pretraining) is the same for every method and collocation of one (density,
+noise, scope, seed): `run_stage1` trains it once (training.train_stage1) and every cell of the
+group continues from it (train_model(..., stage1=...)), bit-identical to training it in the cell.
 """
 import io
 import os
@@ -90,54 +96,108 @@ def identity_mismatch(where: dict, head: dict) -> Optional[str]:
 
 
 def train_kwargs(device: str) -> dict:
-    """The device keywords of train_model; a clear error for a device it cannot train on."""
+    """The device keywords of train_model / train_stage1; a clear error for an unknown device
+    (train_model itself refuses cuda where torch has none)."""
     if device not in DEVICES:
         raise ValueError(f'device must be one of {DEVICES}, got {device!r}')
-    if device != 'cpu':
-        # TODO(#12): pass device= to train_model once the training layer accepts it.
-        raise ValueError(f'--device {device}: this version of train_model trains on the CPU only')
-    return {}
+    return {'device': device}
 
 
-def run_cell(cell: dict, payload: CellPayload) -> CellOutcome:
-    """Train + evaluate one cell; never raises (a failed cell is an outcome, the study goes on)."""
-    import torch
+def group_key(cell: dict) -> str:
+    """The stage-1 group of a cell: every method and collocation of one (density, noise, scope,
+    seed) shares its data, so its stage 1."""
+    return f"{cell['density']}_n{cell['noise']:g}_{cell['scope']}_s{cell['seed']}"
+
+
+@dataclass
+class Stage1Outcome:
+    """The shared stage 1 of a group: `result` (training.Stage1Result) or the error."""
+    group: str
+    wall_s: float
+    result: Any = None
+    error: Optional[str] = None
+
+    @property
+    def ok(self) -> bool:
+        return self.result is not None
+
+
+def _dataset(cell: dict, payload: CellPayload):
+    from contact_estimator.data.protocol import build_dataset
+    return build_dataset(payload.data, cell['density'], cell['noise'], cell['scope'], cell['seed'],
+                         dataset_cfg=payload.dataset_cfg)
+
+
+class _OneThread:
+    """One torch thread inside (results depend on the thread count), restored afterwards."""
+
+    def __enter__(self):
+        import torch
+        self.threads = torch.get_num_threads()
+        torch.set_num_threads(1)
+
+    def __exit__(self, *exc):
+        import torch
+        torch.set_num_threads(self.threads)
+
+
+def run_stage1(cell: dict, payload: CellPayload) -> Stage1Outcome:
+    """Stage 1 of the group of `cell` (any cell of it); never raises."""
+    from contact_estimator.training.trainer import train_stage1
+    t0 = time.perf_counter()
+    try:
+        with _OneThread():
+            result = train_stage1(_dataset(cell, payload), payload.training_cfg, cell['seed'],
+                                  progress=False, **train_kwargs(payload.device))
+        return Stage1Outcome(group_key(cell), time.perf_counter() - t0, result)
+    except Exception as exc:  # noqa: BLE001 - every cell of the group reports it
+        return Stage1Outcome(group_key(cell), time.perf_counter() - t0,
+                             error=f'{type(exc).__name__}: {exc}')
+
+
+def run_cell(cell: dict, payload: CellPayload, stage1: Optional[Stage1Outcome] = None
+             ) -> CellOutcome:
+    """Train + evaluate one cell (from its group's shared stage 1 if given); never raises (a
+    failed cell is an outcome, the study goes on)."""
     t0 = time.perf_counter()
     where = worker_identity()
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)       # one core per cell (results depend on the thread count)
+    if stage1 is not None and not stage1.ok:
+        return failed_outcome(cell, f'stage 1 of group {stage1.group} failed: {stage1.error}',
+                              0.0, '', where)
     try:
-        return _train_and_evaluate(cell, payload, t0, where)
+        with _OneThread():
+            return _train_and_evaluate(cell, payload, t0, where, stage1)
     except Exception as exc:  # noqa: BLE001 - reported with its traceback in results.json
         return failed_outcome(cell, f'{type(exc).__name__}: {exc}', time.perf_counter() - t0,
                               traceback.format_exc(), where)
-    finally:
-        torch.set_num_threads(threads)
 
 
-def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict) -> CellOutcome:
+def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict,
+                        stage1: Optional[Stage1Outcome]) -> CellOutcome:
     import torch
 
-    from contact_estimator.data.protocol import build_dataset
     from contact_estimator.physics.lugre import PhysicsConfig
     from contact_estimator.study.evaluate import evaluate_model
     from contact_estimator.training.trainer import train_model
-    train_kw = train_kwargs(payload.device)
-    ds = build_dataset(payload.data, cell['density'], cell['noise'], cell['scope'], cell['seed'],
-                       dataset_cfg=payload.dataset_cfg)
+    ds = _dataset(cell, payload)
     coll = cell['collocation'] if cell['collocation'] != 'none' else 'paper'
     t_train = time.perf_counter()
     model = train_model(ds, cell['method'], payload.training_cfg, seed=cell['seed'],
-                        collocation=coll, progress=False, **train_kw)
+                        collocation=coll, progress=False, **train_kwargs(payload.device),
+                        stage1=None if stage1 is None else stage1.result)
     train_s = time.perf_counter() - t_train
     phys = PhysicsConfig.from_config(payload.dataset_cfg)
     recs, arrays = evaluate_model(model, ds, payload.data, phys, cell, payload.cfg)
     recs.append(('train_wall_s', train_s, None))
     h = model.history
+    s1 = h.get('stage1') or {}
     info = {'n_train': ds.condition['n_train'], 'n_test': ds.condition['n_test'],
             'n_zero_shot': ds.condition['n_zero_shot'], 'torch_threads': torch.get_num_threads(),
             'train_s': round(train_s, 3),
-            'stage_s': h['stage_seconds'], 'net_evaluations': h['net_evaluations']}
+            'stage_s': h['stage_seconds'], 'net_evaluations': h['net_evaluations'],
+            'stage1_group': group_key(cell), 'stage1_shared': bool(h.get('stage1_shared')),
+            'stage1_s': round(float(s1.get('seconds', 0.0)), 3),
+            'stage1_evaluations': int(s1.get('net_evaluations', 0))}
     buf = io.BytesIO()
     torch.save(model.to_checkpoint({'study_config_hash': payload.config_hash, 'cell': cell['id']}),
                buf)

@@ -47,6 +47,9 @@ def build_parser() -> argparse.ArgumentParser:
                         'e.g. demo for a reduced schedule; labelled in the report)')
     p.add_argument('--label', default=None,
                    help='a line shown at the top of report.md (e.g. what subset this run is)')
+    p.add_argument('--no-share-stage1', action='store_true',
+                   help='every cell trains its own stage 1 (default: once per density, noise, '
+                        'scope and seed, shared by its cells; the numbers are the same)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     return p
 
@@ -83,6 +86,8 @@ def configure(args) -> dict:
         cfg.setdefault('training', {})['preset'] = args.training_preset
     if args.label:
         cfg['label'] = args.label
+    if args.no_share_stage1:
+        cfg['share_stage1'] = False
     return cfg
 
 

@@ -9,14 +9,26 @@ failed our SIGTERM test in CI). They stop when the session ends instead: `ray.sh
 an embedded instance's workers, and on a cluster the tasks of a driver that disconnects are
 killed with it (their owner is gone).
 
+With `share_stage1` (the default) the cells are grouped by their stage-1 group (density, noise,
+scope, seed: cell_task.group_key): one Ray task trains the group's stage 1, and each cell of the
+group is a task that takes its result as an argument — Ray starts a cell when its stage 1 is done
+(on any node; the result travels as an object). Without it, every cell trains its own stage 1.
+
 An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
 `slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
 benchmark's baseline (bench.study.SpawnPoolExecutor, the process pool the study used before Ray:
 measured no faster on the `--quick` study, so the study itself has no other executor).
 """
-from typing import Iterable, Iterator, Optional
+from typing import Dict, Iterable, Iterator, List, Optional
 
-from contact_estimator.study.cell_task import CellOutcome, CellPayload, failed_outcome, run_cell
+from contact_estimator.study.cell_task import (
+    CellOutcome,
+    CellPayload,
+    failed_outcome,
+    group_key,
+    run_cell,
+    run_stage1,
+)
 from contact_estimator.study.ray_session import ClusterInfo, import_ray, ray_session
 
 POLL_S = 1.0           # ray.wait timeout: signal handlers run at least this often
@@ -24,12 +36,26 @@ MAX_RETRIES = 3        # Ray reruns a cell whose worker or node died (not an exc
 
 
 # ----------------------------------------------------------------------------- Ray
-def ray_cell(cell: dict, payload: CellPayload) -> CellOutcome:
-    """The Ray task of one cell: run_cell, tagged with the node that ran it."""
+def ray_cell(cell: dict, payload: CellPayload, stage1=None) -> CellOutcome:
+    """The Ray task of one cell: run_cell (from its group's stage 1, resolved by Ray), tagged
+    with the node that ran it."""
     import ray
-    outcome = run_cell(cell, payload)
+    outcome = run_cell(cell, payload, stage1)
     outcome.where['node_id'] = ray.get_runtime_context().get_node_id()
     return outcome
+
+
+def ray_stage1(cell: dict, payload: CellPayload):
+    """The Ray task of one stage-1 group."""
+    return run_stage1(cell, payload)
+
+
+def stage1_groups(cells: Iterable[dict]) -> Dict[str, List[dict]]:
+    """{stage-1 group: its cells}, groups and cells in the order given."""
+    groups: Dict[str, List[dict]] = {}
+    for cell in cells:
+        groups.setdefault(group_key(cell), []).append(cell)
+    return groups
 
 
 class RayExecutor:
@@ -38,8 +64,9 @@ class RayExecutor:
     name = 'ray'
 
     def __init__(self, address: Optional[str] = None, workers: int = 2, device: str = 'cpu',
-                 gpu_share: float = 0.5, max_retries: int = MAX_RETRIES):
+                 gpu_share: float = 0.5, max_retries: int = MAX_RETRIES, share_stage1: bool = True):
         self.address, self.workers, self.device = address, int(workers), device
+        self.share_stage1 = bool(share_stage1)
         self.gpu_share = float(gpu_share) if device == 'cuda' else 0.0
         self.max_retries = int(max_retries)
         self.info: Optional[ClusterInfo] = None
@@ -67,12 +94,22 @@ class RayExecutor:
     def describe(self) -> str:
         return self.info.describe() if self.info else 'ray'
 
+    def submit(self, ray, payload_ref, cells: List[dict]) -> Dict:
+        """Submit the cells (after their groups' stage-1 tasks); {cell ref: cell}."""
+        opts = dict(num_cpus=1, num_gpus=self.gpu_share, max_retries=self.max_retries)
+        task = ray.remote(ray_cell).options(**opts)
+        if not self.share_stage1:
+            return {task.remote(cell, payload_ref): cell for cell in cells}
+        s1_task = ray.remote(ray_stage1).options(**opts)
+        groups = stage1_groups(cells)
+        s1 = {g: s1_task.remote(members[0], payload_ref) for g, members in groups.items()}
+        return {task.remote(cell, payload_ref, s1[g]): cell for g, members in groups.items()
+                for cell in members}
+
     def map(self, payload: CellPayload, cells: Iterable[dict]) -> Iterator[CellOutcome]:
         ray = import_ray(loopback=self.address is None)
-        task = ray.remote(ray_cell).options(num_cpus=1, num_gpus=self.gpu_share,
-                                            max_retries=self.max_retries)
         ref = ray.put(payload)          # the ground truth travels once, as an object
-        pending = {task.remote(cell, ref): cell for cell in cells}
+        pending = self.submit(ray, ref, list(cells))
         while pending:          # leaving early: the session's end stops what is outstanding
             ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
             for done in ready:
@@ -87,9 +124,9 @@ class RayExecutor:
 
 
 def make_executor(workers: int = 2, address: Optional[str] = None, device: str = 'cpu',
-                  gpu_share: float = 0.5) -> RayExecutor:
+                  gpu_share: float = 0.5, share_stage1: bool = True) -> RayExecutor:
     if workers < 1:
         raise ValueError(f'--workers must be >= 1, got {workers}')
     if device == 'cuda' and not 0 < gpu_share <= 1:
         raise ValueError(f'--gpu-share must be in (0, 1], got {gpu_share}')
-    return RayExecutor(address, workers, device, gpu_share)
+    return RayExecutor(address, workers, device, gpu_share, share_stage1=share_stage1)

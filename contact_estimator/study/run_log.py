@@ -21,22 +21,44 @@ class CellCounts:
                                                                 key=lambda kv: str(kv[0])))
 
 
+def _load(r: dict) -> str:
+    load = r.get('load')
+    return f'; machine load {load[0]:g} → {load[1]:g}' if load else ''
+
+
 def run_log_text(runs) -> str:
     return ''.join(f'; run {i + 1}: {r["ok"]} cells in {r["wall_s"] / 60:.1f} min on {r["workers"]} '
-                   f'worker(s) ({r["ok"] / max(r["wall_s"] / 60, 1e-9):.1f} cells/min)'
+                   f'worker(s) ({r["ok"] / max(r["wall_s"] / 60, 1e-9):.1f} cells/min{_load(r)})'
                    for i, r in enumerate(runs or []))
 
 
+def stage1_sharing(results: dict) -> dict:
+    """The shared stage 1 of the done cells: trainings (groups), the cells that used one, the
+    stage-1 seconds spent, and those every cell training its own would have spent (each cell
+    records the seconds of the stage 1 it continued from)."""
+    groups, shared, spent, unshared = {}, 0, 0.0, 0.0
+    for info in (results.get('cells') or {}).values():
+        if info.get('status') != 'ok' or 'stage1_s' not in info:
+            continue
+        unshared += info['stage1_s']
+        if info.get('stage1_shared'):
+            shared += 1
+            groups[info['stage1_group']] = info['stage1_s']
+        else:
+            spent += info['stage1_s']
+    return {'trainings': len(groups), 'cells': shared, 'seconds': spent + sum(groups.values()),
+            'unshared_seconds': unshared}
+
+
 def stage1_text(results: dict) -> str:
-    """The shared stage 1: how many stage-1 trainings the run made, the stage-1 seconds it would
-    have spent training it in every cell, and what it spent."""
-    s1 = results.get('stage1') or {}
-    if not s1:
+    s1 = stage1_sharing(results)
+    if not s1['cells']:
         return ''
-    return (f'- Stage 1 (data-only pretraining) shared per (condition, seed): {s1.get("trained", 0)} '
-            f'stage-1 trainings for {s1.get("forked", 0)} cells; stage-1 time '
-            f'{s1.get("seconds", 0) / 60:.1f} min, against {s1.get("unshared_seconds", 0) / 60:.1f} '
-            'min had every cell trained its own (the sum of each cell\'s stage-1 time)')
+    saved = s1['unshared_seconds'] - s1['seconds']
+    return (f'- Stage 1 (data-only pretraining) shared per (density, noise, scope, seed): '
+            f'{s1["trainings"]} stage-1 trainings for {s1["cells"]} cells, '
+            f'{s1["seconds"] / 60:.1f} min of stage 1 instead of {s1["unshared_seconds"] / 60:.1f} '
+            f'min (every cell its own): {saved / 60:.1f} min of compute saved')
 
 
 def run_lines(results: dict, R: Results, counts: CellCounts) -> list:

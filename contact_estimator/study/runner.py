@@ -152,13 +152,15 @@ def execute(plan: StudyPlan, executor, store: CellStore, device: str, progress: 
         bar.close()
 
 
-def log_run(plan: StudyPlan, store: CellStore, wall: float, executor) -> None:
-    """The run log: wall time of each (resumed) run, for benchmarks and the report."""
+def log_run(plan: StudyPlan, store: CellStore, wall: float, executor, load_start) -> None:
+    """The run log: wall time of each (resumed) run, for benchmarks and the report, with the
+    machine's 1-minute load average at its start and end (a shared machine slows the cells)."""
     plan.results.setdefault('runs', []).append({
         'finished': time.strftime('%Y-%m-%dT%H:%M:%S'), 'wall_s': round(wall, 1),
         'workers': executor.slots, 'executor': executor.describe(),
         'ran': store.n_ok + store.n_failed, 'ok': store.n_ok, 'failed': store.n_failed,
-        'skipped': plan.skipped})
+        'skipped': plan.skipped, 'share_stage1': bool(plan.cfg.get('share_stage1', True)),
+        'load': [load_start, round(os.getloadavg()[0], 2)]})
     write_results(plan.path, plan.results)
 
 
@@ -172,16 +174,27 @@ def write_report_files(results: dict, out_dir: Path, figures: bool) -> str:
 
 
 # ----------------------------------------------------------------------------- the study
+def check_device(device: str, address: Optional[str]) -> None:
+    """Refuse a device the cells cannot train on here (on an embedded instance: this machine)."""
+    train_kwargs(device)
+    if device == 'cuda' and address is None:
+        import torch
+        if not torch.cuda.is_available():
+            raise ValueError('--device cuda: torch finds no CUDA device on this machine '
+                             '(torch.cuda.is_available() is False)')
+
+
 def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool = True,
               make_report: bool = True, figures: bool = True, log=print,
               address: Optional[str] = None, device: str = 'cpu',
               gpu_share: Optional[float] = None, executor=None) -> StudySummary:
     """Run (or resume) the study of `cfg` into `out_dir`: on an embedded Ray instance of
     `workers` CPUs, on the Ray cluster at `address`, or on `executor` (see study.executor)."""
-    train_kwargs(device)           # an unusable device is refused before anything starts
+    check_device(device, address)  # an unusable device is refused before anything starts
     workers = int(workers if workers is not None else cfg.get('workers', 2))
     share = float(gpu_share if gpu_share is not None else cfg.get('gpu_share', 0.5))
-    runner = executor or make_executor(workers, address, device, share)
+    runner = executor or make_executor(workers, address, device, share,
+                                       share_stage1=bool(cfg.get('share_stage1', True)))
     plan = plan_study(cfg, out_dir, log)
     store = CellStore(plan.out_dir, plan.results, plan.config_hash, worker_identity(), log)
     write_results(plan.path, plan.results)
@@ -190,10 +203,10 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
         with runner:
             log(f'study: {len(plan.cells)} cells, {plan.skipped} already done (config hash '
                 f'{plan.config_hash}), {len(plan.todo)} to run on {runner.describe()}')
-            t0 = time.perf_counter()
+            t0, load_start = time.perf_counter(), round(os.getloadavg()[0], 2)
             execute(plan, runner, store, device, progress, log)
             wall = time.perf_counter() - t0
-        log_run(plan, store, wall, runner)
+        log_run(plan, store, wall, runner, load_start)
     else:
         wall = time.perf_counter() - t0
         log(f'study: all {len(plan.cells)} cells already done (config hash {plan.config_hash})')

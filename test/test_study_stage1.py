@@ -1,0 +1,67 @@
+"""The shared stage 1: one stage-1 training per (density, noise, scope, seed), continued by every
+cell of the group on Ray, with the numbers of cells that train their own; a stage 1 that fails
+fails its group only."""
+import json
+
+import yaml
+from study_support import comparable, state_dicts_equal
+
+from contact_estimator import study
+from contact_estimator.study.cell_task import group_key
+from contact_estimator.study.executor import make_executor
+from contact_estimator.study.run_log import stage1_sharing
+from contact_estimator.study.runner import make_payload, plan_study
+
+
+def _silent(*a):
+    pass
+
+
+def test_the_quick_study_trains_each_stage1_once_for_its_group(quick_study):
+    results = json.loads((quick_study / 'results.json').read_text())
+    cells = [c for c in results['cells'].values() if c['status'] == 'ok']
+    assert cells and all(c['stage1_shared'] for c in cells)
+    groups = {c['stage1_group'] for c in cells}
+    assert groups == {group_key(c['cell']) for c in cells} and len(groups) == 2   # interp, extrap
+    for g in groups:            # every cell of a group continued from the same stage 1
+        assert len({c['stage1_s'] for c in cells if c['stage1_group'] == g}) == 1
+    s1 = stage1_sharing(results)
+    assert (s1['trainings'], s1['cells']) == (2, len(cells))
+    assert s1['seconds'] < s1['unshared_seconds']
+    assert 'stage-1 trainings for' in (quick_study / 'report.md').read_text()
+
+
+def test_shared_stage1_gives_the_numbers_of_cells_that_train_their_own(quick_study, tmp_path):
+    """Two cells of the quick study's interp group, each training its own stage 1 (--no-share-
+    stage1): the same records and the same weights as the shared run."""
+    cfg_path = tmp_path / 'two.yaml'
+    cfg_path.write_text(yaml.safe_dump({'extends': 'study.quick', 'ude': {'conditions': []},
+                                        'grid': {'methods': ['data', 'pinn_hard'],
+                                                 'scopes': ['interp']}}))
+    out = tmp_path / 'own'
+    assert study.main(['--config', str(cfg_path), '--no-share-stage1', '--workers', '2',
+                       '--no-progress', '--no-figures', '--out', str(out)]) == 0
+    own = json.loads((out / 'results.json').read_text())
+    shared = json.loads((quick_study / 'results.json').read_text())
+    ids = sorted(own['cells'])
+    assert len(ids) == 2 and not any(own['cells'][i]['stage1_shared'] for i in ids)
+    assert comparable(own, ids) == comparable(shared, ids)
+    for i in ids:
+        assert state_dicts_equal(out / 'cells' / f'{i}.pt', quick_study / 'cells' / f'{i}.pt')
+
+
+def test_a_failed_stage1_fails_its_group_and_the_rest_goes_on(tmp_path):
+    cfg = study.load_study_config(quick=True)
+    cfg['grid'].update(methods=['data'], scopes=['interp'])
+    cfg['ude']['conditions'] = []
+    plan = plan_study(cfg, tmp_path, _silent)
+    good = plan.cells[0]
+    bad = [dict(good, density='bogus', method=m, id=f'bogus_{m}') for m in ('data', 'pinn')]
+    with make_executor(workers=2) as executor:
+        outcomes = {o.cell_id: o for o in executor.map(make_payload(plan, 'cpu'), [good] + bad)}
+    assert outcomes[good['id']].ok
+    for cell in bad:
+        o = outcomes[cell['id']]
+        assert o.status == 'failed'
+        assert o.error.startswith(f'stage 1 of group {group_key(cell)} failed: ValueError')
+        assert 'bogus' in o.error
