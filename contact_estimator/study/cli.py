@@ -13,7 +13,6 @@ from contact_estimator.study.runner import run_study
 # ----------------------------------------------------------------------------- CLI
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
-        prog='contact-estimator study',
         description='Run the factorial study of the paper (ablation grid, zero-shot, temporal '
                     'extrapolation, UDE recovery) and write results.json, report.md and figures.')
     p.add_argument('--config', default=None,

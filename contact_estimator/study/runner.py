@@ -236,8 +236,10 @@ class NoBar:
 
 
 def progress_bar_cells(total, enabled):
-    """tqdm over the cells on a terminal; NoBar otherwise (the runner logs a line per cell)."""
-    if not (enabled and sys.stderr.isatty()):
+    """tqdm over the cells, shown on a terminal only (disable=None: tqdm itself turns off when
+    stderr is not a TTY; the runner logs a line per cell either way); NoBar without progress."""
+    if not enabled:
         return NoBar()
     from tqdm import tqdm
-    return tqdm(total=total, desc='study cells', unit='cell', dynamic_ncols=True, file=sys.stderr)
+    return tqdm(total=total, desc='study cells', unit='cell', dynamic_ncols=True, file=sys.stderr,
+                disable=None)
