@@ -100,9 +100,10 @@ def cone_row(R: Results, P: Paper, cond, coll: str, full_n: int) -> list:
            fmt_pct(*R.paired(cond, a, b, 'mae_delta', _cost), full_n=full_n),
            fmt_paper(P.penalty_cost_pct(cond) if paper else None, pct=True, derived=True)]
     if R.has(cond, *h):
-        row += [vr[h], fmt_pct(*R.paired(cond, a, h, 'mae_delta', _cost), full_n=full_n)]
+        row += [vr[h], fmt_pct(*R.paired(cond, a, h, 'mae_delta', _cost), full_n=full_n),
+                fmt_pct(*R.paired(cond, a, h, 'mae_f_t', _cost), full_n=full_n)]
     else:
-        row += [DASH, DASH]
+        row += [DASH, DASH, DASH]
     return row
 
 
@@ -110,7 +111,7 @@ def table1c(R: Results, P: Paper) -> str:
     full_n = len(R.seeds)
     header = ['condition', 'collocation', 'ground truth (floor)', 'PINN', 'paper', 'PINN+penalty',
               'paper', 'reduction by the penalty', 'paper', 'δ-MAE cost of the penalty', 'paper',
-              'PINN+hard cone', 'δ-MAE cost of the hard cone']
+              'PINN+hard cone', 'δ-MAE cost of the hard cone', 'F_t-MAE cost of the hard cone']
     rows = []
     for cond in R.conditions:
         for coll in ('paper', 'dense'):
