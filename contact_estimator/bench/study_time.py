@@ -2,22 +2,29 @@
 
 The compute floor of a set of cells is the state-net row evaluations they make (each cell's
 `net_evaluations`, and each stage 1 once: `stage1_evaluations` of its group) times the bare time of
-one forward + backward per row (bench.training: the state net alone, 1 thread, 512 rows, measured
-in this run), spread perfectly over the workers: the time no schedule of this net on these cores
-beats. Two floors: `floor_shared`, the work the run did (stage 1 once per group), and
-`floor_unshared`, the work had every cell trained its own stage 1 (the study's floor before stage-1
-sharing: 33 min for the 126 cells of the previous default grid).
+one forward + backward per row (bench.training: the state net alone, 1 thread, 512 rows; measured
+before and after the runs, the faster of the two), spread perfectly over the workers: the time no
+schedule of this net on these cores beats. Two floors: `floor_shared`, the work a run sharing
+stage 1 does (stage 1 once per group), and `floor_unshared`, the work had every cell trained its
+own stage 1 (the study's floor before stage-1 sharing, the issue's "33 min" of the 126-cell grid).
 
-Full mode:
-- the stage-1 group of (dense, first noise level, interp, seed 0) — every (method, collocation) of
-  the default grid and its UDE cells — run twice on the embedded Ray instance: sharing stage 1 and
-  every cell training its own; wall times (the saving), the records bit-identical, and the wall /
-  floor ratio of the shared run;
-- the committed full default run (docs/results/results.json, when it holds a run log): its wall
-  time (measured in that run) against its floor (its evaluations, this run's bare row time).
-Quick mode: the same on the `--quick` grid's interp group (a smoke run).
+The wall time is split in two factors, so that a busy machine is not mistaken for overhead:
+    wall / floor = (cell CPU s / floor CPU s)          overhead of our code around the net
+                 x (wall x workers / cell CPU s)       idle slots, Ray, and other processes' load
+(cell CPU s: each cell's process CPU time plus each shared stage 1 once, measured in the cells).
+
+Reduced grid (full mode; the full default grid is ~1 h and the lead's to schedule): the default
+training schedule on (sparse, sigma 0.01, interp) with every learned method, `paper` collocation,
+seeds 0 and 1 (2 stage-1 groups, 8 cells), run on the embedded Ray instance alternately without
+and with stage-1 sharing (U S, then S U: drift on a shared machine cancels in the median), the
+1-minute load average at the start and end of each run. Checks that both runs give the same
+records. Also the committed full default run (docs/results/results.json) against its floor where
+its cells record their evaluations.
+Quick mode: the `--quick` grid's interp group, one pair (a smoke run).
 """
 import json
+import os
+import statistics
 import tempfile
 import time
 from pathlib import Path
@@ -29,84 +36,135 @@ from contact_estimator.study.runner import run_study
 
 GOAL_RATIO = 1.3            # issue 11: study wall time <= 1.3 x the compute floor
 REPO = Path(__file__).resolve().parents[2]
+REDUCED = {'densities': ['sparse'], 'noise': [0.01], 'scopes': ['interp'],
+           'collocation': ['paper'], 'seeds': [0, 1]}
 
 
 def _quiet(*a):
     pass
 
 
+def _load() -> float:
+    return round(os.getloadavg()[0], 2)
+
+
 def evaluations(results: dict) -> dict:
-    """Row evaluations of the done cells: done (each shared stage 1 once) and had every cell
-    trained its own stage 1."""
+    """Row evaluations and CPU seconds of the done cells: done (each shared stage 1 once) and had
+    every cell trained its own stage 1."""
     cells = [c for c in (results.get('cells') or {}).values() if c.get('status') == 'ok']
-    rest = sum(int(c.get('net_evaluations', 0)) for c in cells)
-    groups = {c['stage1_group']: int(c.get('stage1_evaluations', 0)) for c in cells
-              if c.get('stage1_shared')}
-    own = sum(int(c.get('stage1_evaluations', 0)) for c in cells if c.get('stage1_shared'))
-    return {'cells': len(cells), 'done': rest + sum(groups.values()), 'unshared': rest + own}
+    rest = sum(int(c.get('net_evaluations') or 0) for c in cells)
+    shared = [c for c in cells if c.get('stage1_shared')]
+    groups = {c['stage1_group']: int(c.get('stage1_evaluations') or 0) for c in shared}
+    own = sum(int(c.get('stage1_evaluations') or 0) for c in shared)
+    cpu_groups = {c['stage1_group']: float(c.get('stage1_cpu_s') or 0.0) for c in shared}
+    cpu = sum(float(c.get('cpu_s') or 0.0) for c in cells) + sum(cpu_groups.values())
+    return {'cells': len(cells), 'done': rest + sum(groups.values()), 'unshared': rest + own,
+            'cpu_s': cpu if all('cpu_s' in c for c in cells) else None}
 
 
-def floor_ratio(results: dict, wall_s: float, workers: int, row_us: float) -> dict:
-    ev = evaluations(results)
+def _ratio(a, b):
+    return round(a / b, 3) if a and b else None
+
+
+def floor_ratio(ev: dict, wall_s: float, workers: int, row_us: float) -> dict:
+    """Wall time of cells with evaluations `ev` (evaluations()) against their floors."""
     shared = ev['done'] * row_us * 1e-6 / workers
     unshared = ev['unshared'] * row_us * 1e-6 / workers
-    return {'cells': ev['cells'], 'workers': workers, 'wall_min': round(wall_s / 60, 2),
-            'net_evaluations': ev['done'], 'net_evaluations_unshared': ev['unshared'],
-            'floor_shared_min': round(shared / 60, 2), 'floor_unshared_min': round(unshared / 60, 2),
-            'ratio_wall_vs_floor_shared': round(wall_s / shared, 3) if shared else None,
-            'ratio_wall_vs_floor_unshared': round(wall_s / unshared, 3) if unshared else None,
-            'goal_ratio': GOAL_RATIO}
+    out = {'cells': ev['cells'], 'workers': workers, 'wall_s': round(wall_s, 2),
+           'net_evaluations': ev['done'], 'net_evaluations_unshared': ev['unshared'],
+           'floor_shared_s': round(shared, 2), 'floor_unshared_s': round(unshared, 2),
+           'ratio_wall_vs_floor_shared': _ratio(wall_s, shared),
+           'ratio_wall_vs_floor_unshared': _ratio(wall_s, unshared)}
+    if ev['cpu_s'] is not None:
+        out.update(cell_cpu_s=round(ev['cpu_s'], 2),
+                   ratio_cpu_vs_floor=_ratio(ev['cpu_s'], shared * workers),
+                   ratio_wall_slots_vs_cpu=_ratio(wall_s * workers, ev['cpu_s']))
+    return out
 
 
-def group_config(quick: bool) -> dict:
-    """The study config of one stage-1 group: every variant of the grid (and its UDE cells) in
-    (dense or the quick grid's density, first noise level, interp, seed 0)."""
+def reduced_config(quick: bool) -> dict:
+    """The benchmark's grid: REDUCED of the default config (no UDE cells), or the quick grid's
+    interp group."""
     cfg = load_study_config(quick=quick)
     grid = cfg['grid']
-    cond = {'density': grid['densities'][0], 'noise': grid['noise'][0], 'scope': 'interp'}
-    grid.update(densities=[cond['density']], noise=[cond['noise']], scopes=['interp'],
-                seeds=[grid['seeds'][0]])
-    cfg['ude'] = dict(cfg.get('ude') or {}, conditions=[cond])
+    if quick:
+        grid.update(scopes=['interp'], seeds=[grid['seeds'][0]])
+    else:
+        grid.update({k: list(v) for k, v in REDUCED.items()})
+    cfg['ude'] = dict(cfg.get('ude') or {}, conditions=[])
     return cfg
 
 
-def _run(cfg: dict, share: bool, workers: int):
+def _numbers(results: dict) -> dict:
+    return {(r['cell'], r['metric'], r['material']): r['value'] for r in results['records']
+            if r['metric'] != 'train_wall_s'}
+
+
+def one_run(cfg: dict, share: bool, workers: int):
+    """One study run of `cfg` into a fresh folder: (row of the JSON, its records)."""
     with tempfile.TemporaryDirectory(prefix='bench_study_time_') as tmp:
-        t0 = time.perf_counter()
+        load0, t0 = _load(), time.perf_counter()
         summary = run_study(dict(cfg, share_stage1=share), tmp, workers=workers, progress=False,
                             make_report=False, figures=False, log=_quiet)
         total = time.perf_counter() - t0
         results = load_results(Path(tmp) / 'results.json')
-    return summary, total, results
+    s1 = stage1_sharing(results)
+    row = {'share_stage1': share, 'ok': summary.ok, 'failed': summary.failed,
+           'wall_s': round(summary.wall_s, 2), 'total_s_incl_ray_start': round(total, 2),
+           'load_1min': [load0, _load()], 'stage1_trainings': s1['trainings'],
+           'stage1_s_spent': round(s1['seconds'], 2),
+           'stage1_s_if_unshared': round(s1['unshared_seconds'], 2),
+           'evaluations': evaluations(results)}
+    return row, _numbers(results)
 
 
-def _numbers(results: dict) -> dict:
-    out = {}
-    for r in results['records']:
-        if r['metric'] != 'train_wall_s':
-            out[(r['cell'], r['metric'], r['material'])] = r['value']
-    return out
+def _median(rows, *keys):
+    vals = []
+    for r in rows:
+        for k in keys:
+            r = r.get(k) if isinstance(r, dict) else None
+        if r is not None:
+            vals.append(r)
+    return round(statistics.median(vals), 3) if vals else None
 
 
-def fork_saving(quick: bool, workers: int, row_us: float) -> dict:
-    """One stage-1 group shared and unshared (unshared first, then shared: a machine that gets
-    busier during the benchmark errs against the saving)."""
-    cfg = group_config(quick)
-    own, own_total, own_res = _run(cfg, False, workers)
-    shared, shared_total, shared_res = _run(cfg, True, workers)
-    s1 = stage1_sharing(shared_res)
-    return {'condition': {k: cfg['grid'][k][0] for k in ('densities', 'noise', 'scopes', 'seeds')},
-            'cells': shared.ok, 'failed': shared.failed + own.failed,
-            'wall_s_unshared': round(own.wall_s, 2), 'wall_s_shared': round(shared.wall_s, 2),
-            'ratio_wall_shared_vs_unshared': round(shared.wall_s / own.wall_s, 3),
-            'saving_pct': round(100 * (1 - shared.wall_s / own.wall_s), 1),
-            'total_s_incl_ray_start_unshared': round(own_total, 2),
-            'total_s_incl_ray_start_shared': round(shared_total, 2),
-            'stage1_trainings': s1['trainings'], 'stage1_s_spent': round(s1['seconds'], 2),
-            'stage1_s_unshared': round(s1['unshared_seconds'], 2),
-            'records_identical': _numbers(own_res) == _numbers(shared_res),
-            'shared_vs_floor': floor_ratio(shared_res, shared.wall_s, workers, row_us),
-            'unshared_vs_floor': floor_ratio(own_res, own.wall_s, workers, row_us)}
+def alternating(cfg: dict, workers: int, pairs: int):
+    """`pairs` pairs of runs without / with sharing, alternating the order: (runs, the shared /
+    unshared wall ratio of each pair, all records identical)."""
+    runs, ratios, identical = [], [], True
+    for i in range(pairs):
+        order = (False, True) if i % 2 == 0 else (True, False)
+        pair = {}
+        for share in order:
+            row, numbers = one_run(cfg, share, workers)
+            row['pair'] = i
+            runs.append(row)
+            pair[share] = (row, numbers)
+        identical &= pair[False][1] == pair[True][1]
+        ratios.append(pair[True][0]['wall_s'] / pair[False][0]['wall_s'])
+    return runs, ratios, identical
+
+
+def summarise(runs, ratios, identical, workers: int, row_us: float) -> dict:
+    """Per run its floors (bare row time `row_us`), and the medians."""
+    for r in runs:
+        r['vs_floor'] = floor_ratio(r.pop('evaluations'), r['wall_s'], workers, row_us)
+    shared = [r for r in runs if r['share_stage1']]
+    unshared = [r for r in runs if not r['share_stage1']]
+    med = statistics.median(ratios)
+    return {'runs': runs, 'records_identical': bool(identical),
+            'ratio_wall_shared_vs_unshared_per_pair': [round(x, 3) for x in ratios],
+            'ratio_wall_shared_vs_unshared_median': round(med, 3),
+            'saving_pct_median': round(100 * (1 - med), 1),
+            'shared_ratio_wall_vs_floor_shared_median':
+                _median(shared, 'vs_floor', 'ratio_wall_vs_floor_shared'),
+            'shared_ratio_wall_vs_floor_unshared_median':
+                _median(shared, 'vs_floor', 'ratio_wall_vs_floor_unshared'),
+            'unshared_ratio_wall_vs_floor_unshared_median':
+                _median(unshared, 'vs_floor', 'ratio_wall_vs_floor_unshared'),
+            'shared_ratio_cpu_vs_floor_median': _median(shared, 'vs_floor', 'ratio_cpu_vs_floor'),
+            'shared_ratio_wall_slots_vs_cpu_median':
+                _median(shared, 'vs_floor', 'ratio_wall_slots_vs_cpu')}
 
 
 def committed_run(row_us: float, path: Path = REPO / 'docs' / 'results' / 'results.json') -> dict:
@@ -118,23 +176,41 @@ def committed_run(row_us: float, path: Path = REPO / 'docs' / 'results' / 'resul
     if not runs:
         return {'note': 'no run log in the committed results'}
     wall = sum(r['wall_s'] for r in runs)
-    out = floor_ratio(results, wall, int(runs[-1]['workers']), row_us)
-    out.update(runs=len(runs), load_during_run=[r.get('load') for r in runs],
-               note='wall time measured in the study run; floor from its evaluations and the bare '
-                    'row time measured in this benchmark run')
-    out['goal_met'] = bool(out['ratio_wall_vs_floor_unshared'] is not None
-                           and out['ratio_wall_vs_floor_unshared'] <= GOAL_RATIO)
+    out = floor_ratio(evaluations(results), wall, int(runs[-1]['workers']), row_us)
+    out.update(runs=len(runs), load_during_run=[r.get('load') for r in runs])
+    if not out['net_evaluations']:
+        out['note'] = ('its cells predate the evaluation counts (no net_evaluations): no floor; '
+                       'the issue quotes 60 min against a floor of 33 min (1.8x) for it')
+        return out
+    out['note'] = ('wall time measured in the study run; floor from its evaluations and the bare '
+                   'row time measured in this benchmark run')
     return out
 
 
 def run(quick: bool = False) -> dict:
     from contact_estimator.bench.training import _bare_row_us
     from contact_estimator.training.config import training_config
-    cfg = load_study_config(quick=quick)
+    cfg = reduced_config(quick)
     workers = int(cfg.get('workers', 2))
-    row_us = _bare_row_us(training_config(cfg.get('training', {}).get('preset')))
-    out = {'bare_net_fwd_bwd_us_per_row': round(row_us, 3), 'workers': workers,
-           'stage1_fork': fork_saving(quick, workers, row_us)}
+    tcfg = training_config(cfg.get('training', {}).get('preset'))
+    row_before = _bare_row_us(tcfg)
+    load0 = _load()
+    runs, ratios, identical = alternating(cfg, workers, pairs=1 if quick else 2)
+    row_after = _bare_row_us(tcfg)
+    row_us = min(row_before, row_after)    # the floor from the less contended measurement
+    fork = summarise(runs, ratios, identical, workers, row_us)
+    ratio = fork['shared_ratio_wall_vs_floor_unshared_median']
+    out = {'grid': {k: cfg['grid'][k] for k in ('densities', 'noise', 'scopes', 'methods',
+                                                 'collocation', 'seeds')},
+           'training_preset': cfg.get('training', {}).get('preset'), 'workers': workers,
+           'cpus': os.cpu_count(), 'load_1min_start_end': [load0, _load()],
+           'bare_net_fwd_bwd_us_per_row': {'before': round(row_before, 3),
+                                           'after': round(row_after, 3), 'used': round(row_us, 3)},
+           'stage1_fork': fork, 'goal_ratio': GOAL_RATIO,
+           'goal_met_shared_vs_floor_unshared': bool(ratio is not None and ratio <= GOAL_RATIO),
+           'goal_met_shared_vs_floor_shared': bool(
+               fork['shared_ratio_wall_vs_floor_shared_median'] is not None
+               and fork['shared_ratio_wall_vs_floor_shared_median'] <= GOAL_RATIO)}
     if not quick:
         out['committed_full_default'] = committed_run(row_us)
     return out

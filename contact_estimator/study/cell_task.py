@@ -116,6 +116,7 @@ class Stage1Outcome:
     wall_s: float
     result: Any = None
     error: Optional[str] = None
+    cpu_s: float = 0.0        # CPU seconds of the process that trained it
 
     @property
     def ok(self) -> bool:
@@ -144,12 +145,13 @@ class _OneThread:
 def run_stage1(cell: dict, payload: CellPayload) -> Stage1Outcome:
     """Stage 1 of the group of `cell` (any cell of it); never raises."""
     from contact_estimator.training.trainer import train_stage1
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     try:
         with _OneThread():
             result = train_stage1(_dataset(cell, payload), payload.training_cfg, cell['seed'],
                                   progress=False, **train_kwargs(payload.device))
-        return Stage1Outcome(group_key(cell), time.perf_counter() - t0, result)
+        return Stage1Outcome(group_key(cell), time.perf_counter() - t0, result,
+                             cpu_s=time.process_time() - c0)
     except Exception as exc:  # noqa: BLE001 - every cell of the group reports it
         return Stage1Outcome(group_key(cell), time.perf_counter() - t0,
                              error=f'{type(exc).__name__}: {exc}')
@@ -179,6 +181,7 @@ def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict
     from contact_estimator.physics.lugre import PhysicsConfig
     from contact_estimator.study.evaluate import evaluate_model
     from contact_estimator.training.trainer import train_model
+    c0 = time.process_time()
     ds = _dataset(cell, payload)
     coll = cell['collocation'] if cell['collocation'] != 'none' else 'paper'
     t_train = time.perf_counter()
@@ -197,7 +200,11 @@ def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict
             'stage_s': h['stage_seconds'], 'net_evaluations': h['net_evaluations'],
             'stage1_group': group_key(cell), 'stage1_shared': bool(h.get('stage1_shared')),
             'stage1_s': round(float(s1.get('seconds', 0.0)), 3),
-            'stage1_evaluations': int(s1.get('net_evaluations', 0))}
+            'stage1_evaluations': int(s1.get('net_evaluations', 0)),
+            # CPU seconds of this cell (its own stage 1 included when not shared) and of the
+            # shared stage 1 it continued from
+            'cpu_s': round(time.process_time() - c0, 3),
+            'stage1_cpu_s': round(stage1.cpu_s, 3) if stage1 is not None else None}
     buf = io.BytesIO()
     torch.save(model.to_checkpoint({'study_config_hash': payload.config_hash, 'cell': cell['id']}),
                buf)
