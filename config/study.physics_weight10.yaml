@@ -19,3 +19,5 @@ training:
   overrides: {runtime: {threads: 1}, loss: {physics: {weight: 10.0}}}
 figures:
   condition: {density: sparse, noise: 0.01, scope: interp}
+classical:
+  methods: []              # the classical rows do not depend on the physics weight: see the default study

@@ -37,6 +37,20 @@ evaluation:
   # violations: |F_t| > mu |F_n| + epsilon with the data's epsilon (physics.cone_epsilon of config/dataset.yaml)
   # Material groups of Table 3: the held-out materials are those with split zero_shot in materials.yaml.
 
+# Classical estimators on the same test and zero-shot samples, same noise draw (study/classical.py;
+# the estimators are observer/baselines.py): a cell of kind `classical` per condition, seed and
+# estimator, no training (seconds each). raw: k delta_meas, sigma0 z_meas; savgol: causal
+# Savitzky-Golay; lsq_sim: per-material least-squares c_n from the training window's measured stream,
+# then simulation; known_sim: the simulation with the true c_n (the floor); observer: the LuGre EKF on
+# (delta, v), its damping adapted online from observer_c0_factor x c_n. [] : none.
+classical:
+  methods: [raw, savgol, lsq_sim, known_sim, observer]
+  savgol_window: 15
+  savgol_order: 2
+  observer_c0_factor: 1.3      # the EKF's prior damping / c_n (30 % off, as `observer eval`)
+  observer_c_prior_std: 0.3    # its 1 sigma of log(c / c_prior)
+  observer_channels: [delta, v]
+
 # Figures 2, 4, 5 (zero-shot trajectories) use the models of this condition and seed.
 figures:
   condition: {density: sparse, noise: 0.01, scope: interp}

@@ -25,7 +25,8 @@ def test_cells_run_seed_by_seed_with_the_ude_first_and_unique_ids():
     cfg = study.load_study_config()
     cells = study.expand_cells(cfg)
     ids = [c['id'] for c in cells]
-    assert len(ids) == len(set(ids)) == 174     # 8 conditions x 7 variants x 3 seeds + 6 UDE
+    # 8 conditions x (7 learned variants + 5 classical estimators) x 3 seeds + 6 UDE
+    assert len(ids) == len(set(ids)) == 8 * (7 + 5) * 3 + 6
     seeds = [c['seed'] for c in cells]
     assert seeds == sorted(seeds)                      # an interrupted run holds whole seeds
     first = [c for c in cells if c['seed'] == 0]
@@ -47,7 +48,7 @@ def test_bad_config_is_refused_with_a_clear_error(tmp_path, capsys):
 def test_list_cells_prints_the_grid(tmp_path, capsys):
     assert study.main(['--quick', '--list-cells', '--out', str(tmp_path)]) == 0
     out = capsys.readouterr().out.splitlines()
-    assert out[-1] == f'9 cells, 0 done in {tmp_path}'
+    assert out[-1] == f'19 cells, 0 done in {tmp_path}'      # 9 trained, 10 classical
     assert out[0] == 'sparse_n0.01_interp_ude_paper_s0'
 
 
@@ -67,6 +68,7 @@ def test_variant_study_extends_the_default_config():
 def test_code_hash_covers_the_numeric_code_and_nothing_else():
     names = {p.name for p in numeric_sources()}
     assert {'trainer.py', 'lugre.py', 'protocol.py', 'cell_task.py', 'evaluate.py',
-            'metrics.py', 'config.py'} <= names
-    assert not names & {'report.py', 'verdicts.py', 'runner.py', 'executor.py'}
+            'metrics.py', 'config.py', 'classical.py'} <= names
+    study_files = {p.name for p in numeric_sources() if p.parent.name == 'study'}
+    assert not study_files & {'report.py', 'verdicts.py', 'runner.py', 'executor.py'}
     assert code_hash() == code_hash() and len(code_hash()) == 12

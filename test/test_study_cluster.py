@@ -46,7 +46,7 @@ def test_quick_study_on_two_nodes_matches_the_embedded_run(quick_study, tmp_path
         rows = inet_sockets([os.getpid()] + descendants(os.getpid()))
         assert len(rows) > 20 and off_loopback(rows) == []
         worker_ids = {w.node_id for w in workers}
-    assert (summary.ok, summary.failed, summary.workers) == (9, 0, 2)
+    assert (summary.ok, summary.failed, summary.workers) == (19, 0, 2)  # 9 trained, 10 classical
     res = json.loads((out / 'results.json').read_text())
     used = {info['worker']['node_id'] for info in res['cells'].values()}
     assert len(used) == 2 and used == worker_ids          # both raylets ran cells, not the head
@@ -54,7 +54,9 @@ def test_quick_study_on_two_nodes_matches_the_embedded_run(quick_study, tmp_path
     embedded = json.loads((quick_study / 'results.json').read_text())
     assert comparable(res) == comparable(embedded)         # determinism: the same numbers
     assert list(elsewhere.iterdir()) == []
-    for cid in res['cells']:
+    trained = [cid for cid, info in res['cells'].items() if info['cell']['kind'] != 'classical']
+    assert len(trained) == 9
+    for cid in trained:
         assert state_dicts_equal(out / 'cells' / f'{cid}.pt', quick_study / 'cells' / f'{cid}.pt')
 
 
@@ -66,6 +68,7 @@ def test_a_node_killed_mid_study_loses_no_cell(quick_study, tmp_path):
     cfg = study.load_study_config(quick=True)
     cfg['grid'] = dict(cfg['grid'], methods=['data', 'pinn'])
     cfg['ude'] = dict(cfg['ude'], conditions=[])
+    cfg['classical'] = dict(cfg['classical'], methods=[])      # trained cells only
     path = out / 'results.json'
     killed = {}
     with loopback_cluster(n_workers=2, system_config=FAST_HEALTH_CHECK) as (cluster, workers):

@@ -15,6 +15,7 @@ from contact_estimator.models.contact_model import ContactModel
 from contact_estimator.physics.lugre import cone_violation
 from contact_estimator.physics.materials import load_materials
 from contact_estimator.study.cells import code_hash
+from contact_estimator.study.format import CLASSICAL
 
 STATE_METRICS = ('mae_delta', 'mae_v', 'mae_f_n', 'mae_f_t', 'rms_r1', 'rms_r2', 'rms_r3',
                  'rms_residual', 'violation_rate', 'violation_rate_truth', 'nmae_delta',
@@ -28,18 +29,26 @@ def results(quick_study):
 
 
 @pytest.fixture(scope='module')
-def cells():
+def grid_cells():
     return study.expand_cells(study.load_study_config(quick=True))
 
 
-def test_quick_study_covers_every_cell_of_its_grid(results, cells):
+@pytest.fixture(scope='module')
+def cells(grid_cells):
+    """The cells that train a model (the classical ones: test_study_classical.py)."""
+    return [c for c in grid_cells if c['kind'] != 'classical']
+
+
+def test_quick_study_covers_every_cell_of_its_grid(results, cells, grid_cells):
     assert len(cells) >= 9 and {c['method'] for c in cells} == {'data', 'pinn', 'pinn_penalty',
                                                              'pinn_hard', 'ude'}
+    assert {c['method'] for c in grid_cells if c['kind'] == 'classical'} == set(CLASSICAL)
     assert {c['scope'] for c in cells} == {'interp', 'extrap'}
     assert results['failures'] == {}
     assert results['config']['quick'] is True and results['versions']['torch']
-    # the run log: one run that trained every cell, on the embedded Ray instance
-    assert [(r['ok'], r['failed'], r['skipped']) for r in results['runs']] == [(len(cells), 0, 0)]
+    # the run log: one run that ran every cell, on the embedded Ray instance
+    assert [(r['ok'], r['failed'], r['skipped']) for r in results['runs']] == \
+        [(len(grid_cells), 0, 0)]
     assert results['runs'][0]['wall_s'] > 0 and results['runs'][0]['workers'] == 2
     assert results['runs'][0]['executor'].startswith('embedded Ray on 127.0.0.1: 1 node(s), 2 CPU')
     zs_names = [m.name for m in load_materials() if m.split == 'zero_shot']

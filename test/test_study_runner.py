@@ -26,7 +26,7 @@ def test_resume_skips_done_cells_without_starting_ray(quick_study, tmp_path):
     before = json.loads((out / 'results.json').read_text())
     cfg = study.load_study_config(quick=True)
     summary = study.run_study(cfg, out, workers=2, progress=False, make_report=False, log=_silent)
-    assert summary.ran == 0 and summary.skipped == summary.cells == 9
+    assert summary.ran == 0 and summary.skipped == summary.cells == 19   # 9 trained, 10 classical
     after = json.loads((out / 'results.json').read_text())
     assert after['records'] == before['records'] and after['runs'] == before['runs']
 
@@ -47,7 +47,7 @@ def test_resume_reruns_only_missing_cells_with_the_same_numbers(quick_study, tmp
     for v in victims:
         (out / 'cells' / f'{v}.pt').unlink()
     summary = study.run_study(cfg, out, workers=2, progress=False, make_report=False, log=_silent)
-    assert (summary.ran, summary.ok, summary.skipped, summary.executor) == (2, 2, 7, 'ray')
+    assert (summary.ran, summary.ok, summary.skipped, summary.executor) == (2, 2, 17, 'ray')
     after = json.loads(path.read_text())
     assert comparable(after) == comparable(before)
     others = [r for r in after['records'] if r['cell'] not in victims]
@@ -56,7 +56,7 @@ def test_resume_reruns_only_missing_cells_with_the_same_numbers(quick_study, tmp
         assert after['cells'][v]['status'] == 'ok' and after['cells'][v]['worker']['node_id']
         assert len(records(after, v)) == len(records(before, v))
         assert state_dicts_equal(out / 'cells' / f'{v}.pt', quick_study / 'cells' / f'{v}.pt')
-    assert [r['ok'] for r in after['runs']] == [9, 2]     # the resumed run is logged too
+    assert [r['ok'] for r in after['runs']] == [19, 2]     # the resumed run is logged too
 
 
 def test_results_of_another_config_hash_are_moved_aside(tmp_path):

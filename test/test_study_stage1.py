@@ -19,7 +19,8 @@ def _silent(*a):
 
 def test_the_quick_study_trains_each_stage1_once_for_its_group(quick_study):
     results = json.loads((quick_study / 'results.json').read_text())
-    cells = [c for c in results['cells'].values() if c['status'] == 'ok']
+    cells = [c for c in results['cells'].values()
+             if c['status'] == 'ok' and c['cell']['kind'] != 'classical']   # classical: no stage 1
     assert cells and all(c['stage1_shared'] for c in cells)
     groups = {c['stage1_group'] for c in cells}
     assert groups == {group_key(c['cell']) for c in cells} and len(groups) == 2   # interp, extrap
@@ -36,6 +37,7 @@ def test_shared_stage1_gives_the_numbers_of_cells_that_train_their_own(quick_stu
     stage1): the same records and the same weights as the shared run."""
     cfg_path = tmp_path / 'two.yaml'
     cfg_path.write_text(yaml.safe_dump({'extends': 'study.quick', 'ude': {'conditions': []},
+                                        'classical': {'methods': []},
                                         'grid': {'methods': ['data', 'pinn_hard'],
                                                  'scopes': ['interp']}}))
     out = tmp_path / 'own'

@@ -167,6 +167,9 @@ def run_cell(cell: dict, payload: CellPayload, stage1: Optional[Stage1Outcome] =
         return failed_outcome(cell, f'stage 1 of group {stage1.group} failed: {stage1.error}',
                               0.0, '', where)
     try:
+        if cell.get('kind') == 'classical':       # no training: study.classical
+            from contact_estimator.study.classical import run_classical
+            return run_classical(cell, payload, t0, where)
         with _OneThread():
             return _train_and_evaluate(cell, payload, t0, where, stage1)
     except Exception as exc:  # noqa: BLE001 - reported with its traceback in results.json

@@ -10,6 +10,7 @@ import numpy as np
 from contact_estimator import __version__
 from contact_estimator.config import config_hash, load_config
 from contact_estimator.physics.materials import load_materials
+from contact_estimator.study.classical import settings as classical_settings
 from contact_estimator.training.config import COLLOCATIONS, METHODS, PHYSICS_METHODS
 
 
@@ -28,6 +29,7 @@ def load_study_config(path=None, quick: bool = False) -> dict:
     if bad:
         raise ValueError(f'study config grid.methods: unknown {bad} ({", ".join(grid_methods)}; '
                          'the UDE has its own "ude" section)')
+    classical_settings(cfg)          # refuses unknown classical estimators and keys
     bad = sorted(set(grid.get('collocation', ['paper'])) - set(COLLOCATIONS))
     if bad:
         raise ValueError(f'study config grid.collocation: unknown {bad} ({", ".join(COLLOCATIONS)})')
@@ -60,6 +62,7 @@ def versions() -> dict:
 NUMERIC_CODE = ('contact_estimator.config', 'contact_estimator.physics', 'contact_estimator.data',
                 'contact_estimator.models', 'contact_estimator.training',
                 'contact_estimator.observer', 'contact_estimator.study.cell_task',
+                'contact_estimator.study.classical',
                 'contact_estimator.study.evaluate', 'contact_estimator.study.metrics')
 
 
@@ -92,7 +95,9 @@ def code_hash() -> str:
 
 def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> dict:
     vers = versions()
+    classical = {k: v for k, v in classical_settings(cfg).items() if k != 'methods'}
     return {'training': training_cfg, 'dataset': dataset_cfg,
+            **({'classical': classical} if classical_settings(cfg)['methods'] else {}),
             'materials': [m.to_dict() for m in materials],
             'evaluation': cfg['evaluation'], 'ude': {k: v for k, v in (cfg.get('ude') or {}).items()
                                                      if k not in ('conditions', 'collocation')},
@@ -137,6 +142,10 @@ def expand_cells(cfg: dict) -> List[dict]:
                             cells.append({'kind': 'ablation', 'density': density,
                                           'noise': float(noise), 'scope': scope, 'method': method,
                                           'collocation': coll, 'seed': int(seed)})
+                    for method in classical_settings(cfg)['methods']:   # study.classical
+                        cells.append({'kind': 'classical', 'density': density,
+                                      'noise': float(noise), 'scope': scope, 'method': method,
+                                      'collocation': 'none', 'seed': int(seed)})
     seen, out = set(), []
     for c in cells:
         c['id'] = cell_id(c)

@@ -13,6 +13,7 @@ With `share_stage1` (the default) the cells are grouped by their stage-1 group (
 scope, seed: cell_task.group_key): one Ray task trains the group's stage 1, and each cell of the
 group is a task that takes its result as an argument — Ray starts a cell when its stage 1 is done
 (on any node; the result travels as an object). Without it, every cell trains its own stage 1.
+Classical cells (study.classical) train nothing and run at once, outside the groups.
 
 An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
 `slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
@@ -48,6 +49,11 @@ def ray_cell(cell: dict, payload: CellPayload, stage1=None) -> CellOutcome:
 def ray_stage1(cell: dict, payload: CellPayload):
     """The Ray task of one stage-1 group."""
     return run_stage1(cell, payload)
+
+
+def trains(cell: dict) -> bool:
+    """Whether a cell trains a model (a classical cell does not: no stage 1 to wait for)."""
+    return cell.get('kind') != 'classical'
 
 
 def stage1_groups(cells: Iterable[dict]) -> Dict[str, List[dict]]:
@@ -101,10 +107,12 @@ class RayExecutor:
         if not self.share_stage1:
             return {task.remote(cell, payload_ref): cell for cell in cells}
         s1_task = ray.remote(ray_stage1).options(**opts)
-        groups = stage1_groups(cells)
+        groups = stage1_groups(c for c in cells if trains(c))
         s1 = {g: s1_task.remote(members[0], payload_ref) for g, members in groups.items()}
-        return {task.remote(cell, payload_ref, s1[g]): cell for g, members in groups.items()
-                for cell in members}
+        out = {task.remote(cell, payload_ref): cell for cell in cells if not trains(cell)}
+        out.update({task.remote(cell, payload_ref, s1[g]): cell for g, members in groups.items()
+                    for cell in members})
+        return out
 
     def map(self, payload: CellPayload, cells: Iterable[dict]) -> Iterator[CellOutcome]:
         ray = import_ray(loopback=self.address is None)

@@ -14,7 +14,7 @@ METHOD_NAMES = {'data': 'data-only', 'pinn': 'PINN', 'pinn_penalty': 'PINN+penal
                 'raw': 'raw measurement', 'savgol': 'causal Savitzky–Golay',
                 'lsq_sim': 'per-material LS c_n fit + simulation',
                 'known_sim': 'known-parameter simulation (floor)',
-                'observer': 'learned-dynamics observer'}
+                'observer': 'observer (LuGre EKF, c_n adapted online)'}
 
 
 # ----------------------------------------------------------------------------- formatting

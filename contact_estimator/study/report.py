@@ -16,7 +16,12 @@ from contact_estimator.study.paper import Paper
 from contact_estimator.study.results import Results
 from contact_estimator.study.run_log import CellCounts, run_lines
 from contact_estimator.study.tables import per_seed_table, table1, table1b, table1c, truth_outside_cone
-from contact_estimator.study.tables_classical import classical_summary, classical_text
+from contact_estimator.study.tables_classical import (
+    CLASSICAL_NOTE,
+    classical_summary,
+    classical_text,
+    versus_table,
+)
 from contact_estimator.study.tables_transfer import table2, table3, table6, table_weights
 from contact_estimator.study.verdicts import diagnostics, verdict_section, verdict_summary
 
@@ -94,7 +99,7 @@ def summary_lines(R: Results, counts: CellCounts, figures: Sequence) -> list:
     classical = classical_summary(R)
     if classical:
         parts += ['### Classical estimators on the same test samples', '', classical_text(R), '',
-                  classical, '']
+                  classical, '', versus_table(R), '', CLASSICAL_NOTE, '']
     return parts
 
 

@@ -7,6 +7,7 @@ from typing import Dict, List, Optional
 import numpy as np
 
 from contact_estimator.study.format import (
+    CLASSICAL,
     DASH,
     band_text,
     cond_name,
@@ -94,7 +95,7 @@ def table3(R: Results, P: Paper) -> str:
         zs_c, ex_c = [(density, noise, 'interp')], [(density, noise, 'extrap')]
         zs_c = [c for c in zs_c if c in R.conditions]
         ex_c = [c for c in ex_c if c in R.conditions]
-        for var in R.variants():
+        for var in R.variants() + R.variants(CLASSICAL):    # learned, then classical rows
             cells = _t3_cells(R, zs_c, ex_c, var)
             if cells is None:
                 continue
@@ -104,7 +105,7 @@ def table3(R: Results, P: Paper) -> str:
             rows.append([f'{density}, σ={noise:g}', variant_name(*var), cells[0], p[0], cells[1],
                          p[1], gap, cells[2], p[2], cells[3], p[3]])
     extrap = [c for c in R.conditions if c[2] == 'extrap']
-    for var in R.variants() if extrap else []:
+    for var in (R.variants() + R.variants(CLASSICAL)) if extrap else []:
         cells = _t3_cells(R, extrap, extrap, var)
         if cells is not None:
             p = _paper_t3(P, 'extrap_avg', var)
