@@ -137,3 +137,20 @@ def test_an_unknown_classical_estimator_is_refused_by_name():
         classical.settings({'classical': {'methods': ['raw', 'kalman']}})
     with pytest.raises(ValueError, match='window'):
         classical.settings({'classical': {'methods': [], 'window': 3}})
+
+
+def test_the_verdict_says_where_a_learned_model_wins_and_where_it_loses(results):
+    """With the raw row made 1000x worse in the interpolation condition only, the text says the
+    learned model wins against it there (and only there) and still loses elsewhere."""
+    from contact_estimator.study.tables_classical import classical_text, versus
+    spoiled = dict(results, records=[
+        dict(r, value=r['value'] * 1000) if (r['method'] == 'raw' and r['scope'] == 'interp'
+                                            and r['value'] is not None) else r
+        for r in results['records']])
+    R = Results(spoiled)
+    wins, losses = versus(R, ('raw', 'none'), 'mae_f_n')
+    assert [c[2] for c in wins] == ['interp'] and [c[2] for c in losses] == ['extrap']
+    text = classical_text(R)
+    assert 'against raw measurement wins only in sparse σ=0.01 interp' in text
+    assert 'loses to causal Savitzky–Golay' in text
+    assert 'wins only' not in classical_text(Results(results))

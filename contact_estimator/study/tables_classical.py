@@ -122,17 +122,22 @@ def classical_text(R: Results) -> str:
             if not wins and not losses:
                 continue
             (always if not losses else never if not wins else mixed).append((cvar, wins))
-        parts = [f'on {label} the best learned model of each condition beats '
-                 f'{_names(v for v, _w in always)} in every condition and loses to '
-                 f'{_names(v for v, _w in never)} in every condition']
-        parts += [f'against {variant_name(*v)} it wins only in ' + ', '.join(_short(c) for c in w)
+        parts = []
+        if always:
+            parts.append(f'beats {_names(v for v, _w in always)} in every condition')
+        if never:
+            parts.append(f'loses to {_names(v for v, _w in never)} in every condition')
+        parts += [f'against {variant_name(*v)} wins only in ' + ', '.join(_short(c) for c in w)
                   for v, w in mixed]
-        out.append('; '.join(parts))
+        if parts:
+            out.append(f'on {label} the best learned model of each condition ' + '; '.join(parts))
     floor = [(cond, best_learned(R, cond, 'mae_f_n'), R.ms(cond, FLOOR, 'none', 'mae_f_n')[0])
              for cond in summary_conditions(R)]
     floor = [f'{_short(c)}: {fmt(b[0])} N against {fmt(f)} N' for c, b, f in floor
              if b[1] is not None and math.isfinite(f)]
     text = 'Where a learned model wins and where it loses: ' + '. And '.join(out) + '.'
+    if not out:
+        text = 'Where a learned model wins and where it loses: no condition holds both.'
     if floor:
         text += (' The known-parameter simulation is the floor (best learned F_n MAE against it: '
                  + '; '.join(floor) + ').')
