@@ -187,6 +187,23 @@ def committed_run(row_us: float, path: Path = REPO / 'docs' / 'results' / 'resul
     return out
 
 
+def machine_note(runs, cpus: int, workers: int) -> dict:
+    """Whether the runs had the machine to themselves: the 1-minute load seen at their starts and
+    ends against the cores. Above `cpus` other processes took cores from the cells (Ray starts
+    its workers at a raised niceness, so they yield to every normal process): wall times and the
+    wall / floor ratio then measure the machine, not the study; the shared / unshared ratio of a
+    pair and the CPU seconds still compare like for like."""
+    loads = [x for r in runs for x in r.get('load_1min') or []]
+    top = max(loads) if loads else None
+    contended = top is not None and top > cpus + 0.5
+    return {'cpus': cpus, 'workers': workers, 'load_1min_max': top,
+            'contended': bool(contended),
+            'wall_vs_floor_meaningful': not contended,
+            'note': ('machine shared with other processes during the runs (load above its cores): '
+                     'wall / floor is not the study\'s; the pair ratios and CPU seconds are'
+                     if contended else 'the machine was not overloaded during the runs')}
+
+
 def run(quick: bool = False) -> dict:
     from contact_estimator.bench.training import _bare_row_us
     from contact_estimator.training.config import training_config
@@ -206,7 +223,8 @@ def run(quick: bool = False) -> dict:
            'cpus': os.cpu_count(), 'load_1min_start_end': [load0, _load()],
            'bare_net_fwd_bwd_us_per_row': {'before': round(row_before, 3),
                                            'after': round(row_after, 3), 'used': round(row_us, 3)},
-           'stage1_fork': fork, 'goal_ratio': GOAL_RATIO,
+           'stage1_fork': fork, 'machine': machine_note(fork['runs'], os.cpu_count(), workers),
+           'goal_ratio': GOAL_RATIO,
            'goal_met_shared_vs_floor_unshared': bool(ratio is not None and ratio <= GOAL_RATIO),
            'goal_met_shared_vs_floor_shared': bool(
                fork['shared_ratio_wall_vs_floor_shared_median'] is not None
