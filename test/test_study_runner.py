@@ -83,7 +83,8 @@ def test_bad_executor_options_are_refused(tmp_path, capsys):
 # or queued when the signal comes (with four, a loaded machine (load 10) once finished them all
 # before the signal arrived).
 SMALL = {'extends': 'study.quick', 'grid': {'methods': ['data'], 'scopes': ['interp'],
-                                            'seeds': list(range(8))}, 'ude': {'conditions': []}}
+                                            'seeds': list(range(8))}, 'ude': {'conditions': []},
+         'classical': {'methods': []}}
 
 
 @pytest.mark.parametrize('sig', [signal.SIGTERM, signal.SIGINT], ids=['SIGTERM', 'SIGINT'])

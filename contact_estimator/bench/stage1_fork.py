@@ -69,6 +69,8 @@ def _study_saving(study_cfg, per_density):
     unforked = forked = 0.0
     conditions = set()
     for c in cells:
+        if c['kind'] == 'classical':        # no training (study.classical)
+            continue
         d = per_density[c['density']]
         coll = c['collocation'] if c['collocation'] != 'none' else 'paper'
         rest = d['rest_cpu_s'].get(f"{c['method']}/{coll}")
