@@ -168,8 +168,7 @@ def run_cell(cell: dict, payload: CellPayload, stage1: Optional[Stage1Outcome] =
                               0.0, '', where)
     try:
         if cell.get('kind') == 'classical':       # no training: study.classical
-            from contact_estimator.study.classical import run_classical
-            return run_classical(cell, payload, t0, where)
+            return _classical(cell, payload, t0, where)
         with _OneThread():
             return _train_and_evaluate(cell, payload, t0, where, stage1)
     except Exception as exc:  # noqa: BLE001 - reported with its traceback in results.json
@@ -213,3 +212,21 @@ def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict
                buf)
     return CellOutcome(cell=cell, status='ok', wall_s=time.perf_counter() - t0, records=recs,
                        arrays=arrays, info=info, checkpoint=buf.getvalue(), where=where)
+
+
+def _classical(cell: dict, payload: CellPayload, t0: float, where: dict) -> CellOutcome:
+    """A classical cell (study.classical): its estimates on the cell's dataset, evaluated like a
+    trained model; no training, no checkpoint."""
+    from contact_estimator.physics.lugre import PhysicsConfig
+    from contact_estimator.study.classical import classical_model
+    from contact_estimator.study.evaluate import evaluate_model
+    c0 = time.process_time()
+    ds = _dataset(cell, payload)
+    phys = PhysicsConfig.from_config(payload.dataset_cfg)
+    model = classical_model(ds, cell, payload.cfg, phys)
+    recs, _arrays = evaluate_model(model, ds, payload.data, phys, cell, payload.cfg)
+    info = {'n_test': ds.condition['n_test'], 'n_zero_shot': ds.condition['n_zero_shot'],
+            'stage1_group': None, 'net_evaluations': 0,
+            'cpu_s': round(time.process_time() - c0, 3)}
+    return CellOutcome(cell=cell, status='ok', wall_s=time.perf_counter() - t0, records=recs,
+                       info=info, where=where)

@@ -20,7 +20,6 @@ cell's noise draw, F_ext). What each estimator is given:
 None of them is trained, so the held-out materials are treated like the others (lsq_sim fits
 their own stream): a learned model's zero-shot prediction sees no data of those materials.
 """
-import time
 from types import SimpleNamespace
 from typing import Dict
 
@@ -141,20 +140,3 @@ def classical_model(ds, cell: dict, cfg: dict, phys) -> StreamEstimate:
     by_name = {m.name: m for m in ds.materials}
     return StreamEstimate({name: (st[0], estimate(cell['method'], by_name[name], st, ctx))
                            for name, st in streams.items()})
-
-
-def run_classical(cell: dict, payload, t0: float, where: dict):
-    """A classical cell: its estimates on the cell's dataset, evaluated like a trained model."""
-    from contact_estimator.physics.lugre import PhysicsConfig
-    from contact_estimator.study.cell_task import CellOutcome, _dataset
-    from contact_estimator.study.evaluate import evaluate_model
-    c0 = time.process_time()
-    ds = _dataset(cell, payload)
-    phys = PhysicsConfig.from_config(payload.dataset_cfg)
-    model = classical_model(ds, cell, payload.cfg, phys)
-    recs, _arrays = evaluate_model(model, ds, payload.data, phys, cell, payload.cfg)
-    info = {'n_test': ds.condition['n_test'], 'n_zero_shot': ds.condition['n_zero_shot'],
-            'stage1_group': None, 'net_evaluations': 0,
-            'cpu_s': round(time.process_time() - c0, 3)}
-    return CellOutcome(cell=cell, status='ok', wall_s=time.perf_counter() - t0, records=recs,
-                       info=info, where=where)
