@@ -47,6 +47,14 @@ architecture:
     # float32 rounding (~1e-7), so the float32 forces of ContactModel.predict satisfy the cone
     # exactly, without the 0.01 N epsilon of the violation count
     cone_margin: 1.0e-3
+    # pinn_hard: `output` trains it as the PINN and the cone projects the delivered model's output
+    # (predict, val loss); `through`: stages 2-3 see the projected state in every term. Measured
+    # (dense, sigma 0.02, seed 0, test nMAE delta): PINN 0.0028, through 0.0082 (0.0113 with
+    # cone_bound_gradient false): at the zero crossings of F_n the ground truth leaves the cone, the
+    # projected z cannot follow R3 there, R3's MSE rises 10x and its adaptive weight with it
+    cone_training: output
+    # `through` only: the cone bound c passes gradients to delta (false: detached)
+    cone_bound_gradient: true
   ude:
     hidden: [32, 16]
     s0: 100.0              # log s initialised to log(100)

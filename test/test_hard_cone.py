@@ -47,6 +47,13 @@ def test_cone_project_bounds_any_raw_state():
               torch.from_numpy(cone_project(delta.numpy(), z_raw.numpy(), bound.numpy()))):
         assert torch.all(torch.abs(s0 * z) <= mu * torch.abs(k * delta))
         assert torch.all(z[-5:] == 0)                      # delta = 0: no friction force
+    # the bound passes no gradient to delta (unless asked to): friction terms cannot move F_n
+    for bound_gradient in (False, True):
+        d = torch.tensor([0.01, -0.02], requires_grad=True)
+        z = torch.tensor([0.5, 0.5], requires_grad=True)
+        cone_project(d, z, torch.tensor([100.0, 100.0]), bound_gradient).sum().backward()
+        assert torch.all(z.grad > 0)
+        assert (d.grad is not None and torch.all(d.grad != 0)) == bound_gradient
     # deep inside the cone the projection leaves z as it is
     small = cone_project(torch.tensor([0.01]), torch.tensor([1e-6]), torch.tensor([1.0]))
     assert float(small) == pytest.approx(1e-6, rel=1e-6)
@@ -83,3 +90,32 @@ def test_hard_cone_model_never_leaves_the_cone(small, tmp_path):
         np.testing.assert_allclose(loaded.predict(mat, T_DENSE, backend='torch').state(), b.state(),
                                    rtol=1e-4, atol=1e-6 * float(np.abs(b.state()).max()))
     assert _violations(loaded, materials, 'numpy') == 0
+
+
+def test_hard_cone_training_modes(small):
+    """cone_training 'output' (default): trained as the PINN (same weights, bit for bit), only the
+    delivered output is projected; 'through': stages 2-3 see the projection (other weights), and
+    the delivered model is inside the cone either way."""
+    data, dcfg = small
+    ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=1, dataset_cfg=dcfg)
+    short = {'schedule': {'stage1': {'epochs': 20}, 'stage2': {'epochs': 10},
+                          'stage3': {'max_iter': 5}}}
+    cfg = training_config('quick', overrides=short)
+    pinn = train_model(ds, 'pinn', cfg, seed=1, progress=False)
+    hard = train_model(ds, 'pinn_hard', cfg, seed=1, progress=False)
+    for k, v in pinn.net.state_dict().items():
+        assert torch.equal(v, hard.net.state_dict()[k]), k
+    assert hard.history['stage2']['loss'] == pinn.history['stage2']['loss']
+    through = train_model(ds, 'pinn_hard', training_config('quick', overrides={
+        **short, 'architecture': {'output': {'cone_training': 'through'}}}), seed=1, progress=False)
+    assert through.history['stage2']['loss'] != pinn.history['stage2']['loss']
+    t = np.linspace(0.0, 2.0, 201)
+    for model in (hard, through):
+        assert _violations(model, load_materials(), 'numpy') == 0
+    a, b = pinn.predict('material_1', t), hard.predict('material_1', t)
+    np.testing.assert_array_equal(a.delta, b.delta)
+    assert np.all(np.abs(b.z) <= np.abs(a.z) * (1 + 1e-6))     # tanh only shrinks
+    with pytest.raises(ValueError, match='cone_training'):
+        train_model(ds, 'pinn_hard', training_config('quick', overrides={
+            **short, 'architecture': {'output': {'cone_training': 'soft'}}}), seed=1,
+            progress=False)

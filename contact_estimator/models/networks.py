@@ -24,6 +24,7 @@
   for every descriptor; z ~ z_raw well inside the cone (|z_raw| << c), so a trained unconstrained
   net keeps its fit there. cone_margin (architecture.output.cone_margin) is a relative safety
   margin far above float32 rounding (~1e-7), so the float32 forces satisfy the cone exactly.
+  Whether training sees the projection is training's choice (architecture.output.cone_training).
 """
 import math
 from typing import Sequence
@@ -152,11 +153,13 @@ class UDEDamping(nn.Module):
 CONE_TINY = 1e-30          # cone bound c below this (|delta| ~ 0): z = 0 exactly (no 0/0)
 
 
-def cone_project(delta, z_raw, cone_rows):
+def cone_project(delta, z_raw, cone_rows, bound_gradient: bool = True):
     """z = c tanh(z_raw / c), c = cone_rows * |delta| (cone_rows = (1 - margin) mu k / sigma0):
-    |z| < c, so |sigma0 z| < mu |k delta|. Works on torch tensors and numpy arrays."""
+    |z| < c, so |sigma0 z| < mu |k delta|. Works on torch tensors and numpy arrays. With
+    bound_gradient False the bound c passes no gradient to delta (only matters when training
+    through the cone, architecture.output.cone_training 'through')."""
     if isinstance(delta, torch.Tensor):
-        c = cone_rows * delta.abs()
+        c = cone_rows * (delta if bound_gradient else delta.detach()).abs()
         ok = c > CONE_TINY
         safe = torch.where(ok, c, torch.ones_like(c))
         return torch.where(ok, c * torch.tanh(z_raw / safe), torch.zeros_like(c))
@@ -200,6 +203,7 @@ class ContactNet(nn.Module):
         if not 0.0 < self.cone_margin < 1.0:
             raise ValueError(f'architecture.output.cone_margin must be in (0, 1), got {self.cone_margin}')
         self.hard_cone = bool(hard_cone)
+        self.cone_bound_gradient = bool(out.get('cone_bound_gradient', True))
         self.g = None
         if ude:
             self.attach_ude()
@@ -233,5 +237,5 @@ class ContactNet(nn.Module):
             return y
         if cone_rows is None:
             raise ValueError('forward_rows: a hard-cone net needs cone_rows (cone_factor per row)')
-        z = cone_project(y[:, 0], y[:, 2], cone_rows)
+        z = cone_project(y[:, 0], y[:, 2], cone_rows, self.cone_bound_gradient)
         return torch.cat([y[:, :2], z[:, None]], dim=1)

@@ -205,7 +205,8 @@ def _continue(stage1: Stage1Result, prob: Problem, method: str, cfg: dict, seed:
     torch.set_rng_state(stage1.rng_state)            # the RNG right after the base net's init
     if method == 'ude':
         net.attach_ude()
-    net.hard_cone = method in HARD_CONE_METHODS
+    hard = method in HARD_CONE_METHODS
+    net.hard_cone = hard and cone_training(cfg) == 'through'
     net.log_amp.requires_grad_(False)                # data scaler frozen after stage 1
     net.to(dev).train()
     obj = Objective(net, prob, method, cfg)
@@ -221,12 +222,27 @@ def _continue(stage1: Stage1Result, prob: Problem, method: str, cfg: dict, seed:
     if method == 'ude':
         history['ude_g'] = ude_g_stage(obj, sched.get('ude_g', {}), progress, log_every)
     net.log_amp.requires_grad_(False)
+    net.hard_cone = hard                             # the model as delivered: cone at the output
     net.eval()
     history['val_loss'] = obj.val_loss()
     if physics:
         history['residual_weights'] = obj.weights.weights()
         history['residual_ratios'] = obj.weights.ratios
     return net.to('cpu'), obj, history
+
+
+CONE_TRAINING = ('output', 'through')
+
+
+def cone_training(cfg: dict) -> str:
+    """architecture.output.cone_training of a hard-cone method: 'output' (trained as the PINN,
+    the cone projects the delivered model's output) or 'through' (every loss term of stages 2-3
+    sees the projected state)."""
+    mode = cfg.get('architecture', {}).get('output', {}).get('cone_training', 'output')
+    if mode not in CONE_TRAINING:
+        raise ValueError(f'architecture.output.cone_training must be one of {CONE_TRAINING}, '
+                         f'got {mode!r}')
+    return mode
 
 
 def _finish_history(history: dict, shared: bool, t_start: float):
