@@ -167,9 +167,7 @@ def _walk(parser):
 
 
 # Known gaps in modules this branch does not own (reported); strict: the mark fails once fixed.
-HELP_GAPS = {
-    'trainer': 'contact_estimator/training/cli.py: --method, --density, --scope, --seed have no help=',
-}
+HELP_GAPS = {}
 
 
 @pytest.mark.parametrize('sub', [pytest.param(s, marks=pytest.mark.xfail(

@@ -1,4 +1,7 @@
-"""`contact-estimator train` / `ros2 run contact_estimator trainer`: train a contact model from a bag.
+"""`trainer`: train a contact model from a rosbag2 bag (or from synthetic data).
+
+Run as `trainer`, `contact-estimator trainer` (alias `contact-estimator train`) or
+`ros2 run contact_estimator trainer`; usage lines name the command as it was called.
 
 Reads the recorded contact topics of a rosbag2 MCAP bag (ContactData.from_bag), applies the study's
 dataset protocol (density, noise, scope, seed), trains one model with the three-stage schedule and
@@ -18,7 +21,7 @@ EXIT_BAD_INPUT = 2
 
 def build_parser() -> argparse.ArgumentParser:
     from contact_estimator.training.config import COLLOCATIONS, METHODS, PRESETS
-    p = argparse.ArgumentParser(prog='contact-estimator train', description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     src = p.add_mutually_exclusive_group(required=True)
     src.add_argument('--bag', help='rosbag2 bag directory (or .mcap file) with the contact topics')
     src.add_argument('--synthetic', action='store_true',
@@ -28,13 +31,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help='dataset protocol YAML (default config/dataset.yaml)')
     p.add_argument('--preset', choices=PRESETS, default='paper', help='training preset (%(default)s)')
     p.add_argument('--method', choices=METHODS + ('dynamics',), required=True,
-                   help='dynamics: the dynamics-form model (training/dynamics.py, config/dynamics.yaml)')
-    p.add_argument('--density', choices=('dense', 'sparse'), default='dense')
+                   help='model kind: data-only MLP, PINN, PINN + cone penalty, hard-cone PINN, '
+                        'UDE; dynamics: the dynamics-form model (training/dynamics.py, '
+                        'config/dynamics.yaml)')
+    p.add_argument('--density', choices=('dense', 'sparse'), default='dense',
+                   help='training-sample density of the dataset protocol (default %(default)s)')
     p.add_argument('--noise', type=float, default=None, metavar='SIGMA',
                    help='draw fresh measurement noise of this level on the ground truth '
                         '(omitted: use the recorded measurements as they are)')
-    p.add_argument('--scope', choices=('interp', 'extrap'), default='interp')
-    p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--scope', choices=('interp', 'extrap'), default='interp',
+                   help='test split: interpolation (random stamps) or temporal extrapolation '
+                        '(the last part of each trajectory) (default %(default)s)')
+    p.add_argument('--seed', type=int, default=0,
+                   help='seed of the data split, the drawn noise and the initial weights '
+                        '(default %(default)s)')
     p.add_argument('--collocation', choices=COLLOCATIONS, default=None,
                    help='physics collocation points (default: the config, "paper")')
     p.add_argument('--threads', type=int, default=None, help='torch threads (default: the config)')
@@ -85,13 +95,14 @@ def strip_ros_args(argv):
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(strip_ros_args(argv))
+    parser = build_parser()
+    args = parser.parse_args(strip_ros_args(argv))
     logging.basicConfig(level=logging.INFO, format='[trainer] %(message)s')
     try:
         return _run(args)
     except (ValueError, KeyError, FileNotFoundError, FloatingPointError, OSError) as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
-        print(f'contact-estimator train: error: {msg}', file=sys.stderr)
+        print(f'{parser.prog}: error: {msg}', file=sys.stderr)
         return EXIT_BAD_INPUT
 
 

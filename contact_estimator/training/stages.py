@@ -59,8 +59,9 @@ def floats(d):
 
 def progress_bar(total, desc, progress):
     from tqdm import tqdm
-    return tqdm(total=total, desc=desc, disable=not progress, leave=False, dynamic_ncols=True,
-                mininterval=0.5)
+    # disable=None: tqdm draws only on a TTY (steady logs otherwise)
+    return tqdm(total=total, desc=desc, disable=None if progress else True, leave=False,
+                dynamic_ncols=True, mininterval=0.5)
 
 
 def trainable(net):
