@@ -150,7 +150,7 @@ def _ours(ds, cfg, collocation, trained):
             'cpu_per_material_s': round(cpu / n, 3), 'f_n_mae': per}
 
 
-def _density(data, dcfg, density, cfg, names, quick):
+def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'dense')):
     ds = build_dataset(data, density, NOISE, 'interp', SEED, dataset_cfg=dcfg)
     trained = [i for i, m in enumerate(ds.materials) if m.name in names]
     dt, weight = float(cfg['loss']['physics']['dt']), float(cfg['loss']['physics']['weight'])
@@ -163,8 +163,9 @@ def _density(data, dcfg, density, cfg, names, quick):
                                       'n_observations': int(np.sum(ds.train.material_index == i))}
     cpu_per = float(np.mean([b['cpu_s'] for b in base.values()]))
     out = {'baseline_single_material': base, 'baseline_cpu_per_material_s': round(cpu_per, 3)}
-    for coll in ('paper', 'dense'):
-        ours = _ours(ds, cfg, coll, trained)
+    every = [i for i, m in enumerate(ds.materials) if m.split == 'train']
+    for coll in collocations:
+        ours = _ours(ds, cfg, coll, every)
         ours['ratio_time_per_material_vs_baseline'] = round(ours['cpu_per_material_s'] / cpu_per, 4)
         ours['le_baseline'] = {n: ours['f_n_mae'][n] <= base[n]['f_n_mae'] for n in base}
         ours['goal_met'] = all(ours['le_baseline'].values())
@@ -172,7 +173,10 @@ def _density(data, dcfg, density, cfg, names, quick):
     return out
 
 
-def run(quick: bool = False) -> dict:
+def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
+        collocations=('paper', 'dense')) -> dict:
+    """`materials`: the baseline's materials (default: every training material; ours is always
+    trained on all and reported on every training material)."""
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
@@ -183,17 +187,42 @@ def run(quick: bool = False) -> dict:
             mats = [m for m in mats if m.name in ('material_1', 'material_2', 'material_3')]
             dcfg = deep_update(dcfg, {'time': {'t_end': 2.0}})
         data = synthetic_contact_data(mats, dcfg)
-        names = ['material_2'] if quick else [m.name for m in mats if m.split == 'train']
+        names = materials or (['material_2'] if quick else
+                              [m.name for m in mats if m.split == 'train'])
         out = {'noise': NOISE, 'seed': SEED, 'threads': 1, 'preset': cfg.get('preset'),
+               'baseline_materials': list(names),
                'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
                             'lbfgs_iters': 100 if quick else LBFGS_ITERS,
                             'physics_weight': float(cfg['loss']['physics']['weight']),
                             'residual_weights': list(RESIDUAL_WEIGHTS),
                             'collocation': 'every grid stamp'}}
-        for density in ('dense', 'sparse'):
-            out[density] = _density(data, dcfg, density, cfg, names, quick)
+        for density in densities:
+            out[density] = _density(data, dcfg, density, cfg, names, quick, collocations)
         out['goal_met'] = all(out[d][f'ours_pinn_{c}']['goal_met']
-                              for d in ('dense', 'sparse') for c in ('paper', 'dense'))
+                              for d in densities for c in collocations)
         return out
     finally:
         torch.set_num_threads(old)
+
+
+def main(argv=None) -> int:
+    import argparse
+    import json
+    import sys
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument('--materials', nargs='+', default=None,
+                   help='materials of the single-material baseline (default: every training one)')
+    p.add_argument('--density', nargs='+', default=['dense', 'sparse'],
+                   choices=['dense', 'sparse'], help='data densities (default: both)')
+    p.add_argument('--collocations', nargs='+', default=['paper', 'dense'],
+                   choices=['paper', 'dense'], help="our PINN's collocations (default: both)")
+    p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
+    args = p.parse_args(argv)
+    json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations)),
+              sys.stdout, indent=1)
+    print()
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
