@@ -67,9 +67,10 @@ loss:
     dt: 0.01               # central-difference step [s]
     # total = data + weight * sum_i lambda_i MSE(R_i / scale_i) (+ penalty); lambda_i adaptive
     weight: 100.0          # residuals are normalised by 2x max amplitudes: x100 balances them with the data loss
-    # measured trade-off (3 seeds, interp, paper collocation; docs/results and
-    # docs/results/physics_weight10): 100 -> dense-data PINN 52 % below data-only in delta-MAE, but
-    # the sparse PINN did not fit in 2 of 3 seeds; 10 -> 33 % on dense and on sparse, every seed fits
+    # with the paper's stage-1 lr 1e-4 (docs/results, docs/results/physics_weight10): 100 -> dense
+    # PINN 52 % below data-only in delta-MAE, but the sparse PINN did not fit in 2 of 3 seeds;
+    # 10 -> every seed fit, 33 %. The non-fit was stage 1's plateau, not the weight
+    # (schedule.stage1.lr; docs/bench/bench_fit_schedule.json)
     # residuals are made dimensionless per row: R1, R3 / (model's v scale), R2 / (k * model's delta scale)
     adaptive:
       beta: 0.95
@@ -83,7 +84,11 @@ loss:
 schedule:
   stage1:                  # data only
     epochs: 500
-    lr: 1.0e-4
+    # 1e-3, not the paper's 1e-4: at 1e-4 the sparse data (252 rows, 8 steps per epoch) sit on a
+    # plateau of the val loss, early stopping restores a plateau epoch (79-121) and stages 2-3
+    # cannot leave it: the sparse PINN [paper] did not fit (seeds 1, 2: test nMAE delta 0.77,
+    # 0.82). At 1e-3 stage 1 runs to its end and every seed fits (docs/bench/bench_fit_schedule.json)
+    lr: 1.0e-3
     betas: [0.9, 0.999]
     weight_decay: 1.0e-4
     clip_value: 0.3        # element-wise gradient clipping
@@ -116,7 +121,10 @@ schedule:
     batching: blocks
     block_length: 8
   stage3:                  # L-BFGS on the stage-2 objective (residual weights frozen)
-    max_iter: 300
+    # 1000, not the paper's 300: after the better stage 1 the data-only model is near its noise
+    # floor while the PINN keeps improving with second-order steps (the dense-data gain of the
+    # PINN over data-only: docs/bench/bench_fit_schedule.json); max_eval = 1.25 x max_iter
+    max_iter: 1000
     tolerance_grad: 1.0e-6
     tolerance_change: 1.0e-9
     history_size: 50
