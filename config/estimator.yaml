@@ -55,4 +55,5 @@ contact_estimator:
     latency_window: 10000
     progress_period: 10.0
     backend: numpy               # numpy | torch | onnx
+    device: cpu                  # torch device of backend torch: cpu | cuda[:N]
     executor: events

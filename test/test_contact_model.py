@@ -48,6 +48,24 @@ def test_predict_shapes_forces_and_backends_agree():
     assert np.all(np.abs(p.z) <= 1.2 * mat.v_s + 1e-9)
 
 
+def test_backend_torch_on_a_device_agrees_with_numpy_or_is_refused_with_the_reason():
+    model = _untrained_model()
+    t = np.linspace(0, 5, 33)
+    ref = model.predict('material_2', t).state()
+    assert model.to('cpu') is model
+    np.testing.assert_allclose(model.predict('material_2', t, backend='torch').state(), ref,
+                               rtol=1e-4, atol=1e-6)
+    with pytest.raises(ValueError, match="device must be 'cpu' or 'cuda"):
+        model.to('tpu')
+    if not torch.cuda.is_available():     # this machine's CPU build: the reason, not a crash
+        with pytest.raises(ValueError, match='torch.cuda.is_available'):
+            model.to('cuda')
+    else:                                 # a GPU: the same numbers within float32 rounding
+        gpu = model.to('cuda').predict('material_2', t, backend='torch').state()
+        np.testing.assert_allclose(gpu, ref, rtol=1e-4, atol=1e-6)
+        model.to('cpu')
+
+
 def test_predict_rejects_bad_input():
     model = _untrained_model()
     with pytest.raises(ValueError, match='lacks'):

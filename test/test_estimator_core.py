@@ -201,3 +201,17 @@ def test_rate_meter_and_normalised_error():
     nrms = err.recent_nrms()
     assert nrms[0] == pytest.approx(0.5) and nrms[1] == 0.0 and math.isnan(nrms[2])
     assert err.recent_count == 10
+
+
+def test_device_parameter_applies_to_backend_torch_only():
+    from contact_estimator.ros.estimator_params import PARAMS, check_params
+    p = {q.name: q.default for q in PARAMS}
+    p.update(mode='trajectory')
+    check_params(p)                                        # defaults: backend numpy, device cpu
+    with pytest.raises(ValueError, match="device 'cuda' applies to backend torch"):
+        check_params(dict(p, device='cuda'))
+    check_params(dict(p, backend='torch'))
+    import torch
+    if not torch.cuda.is_available():
+        with pytest.raises(ValueError, match='torch.cuda.is_available'):
+            check_params(dict(p, backend='torch', device='cuda'))

@@ -4,7 +4,8 @@ import torch
 
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.training.config import training_config
-from contact_estimator.training.stages import EarlyStopping, resolve_device
+from contact_estimator.models.device import resolve_device
+from contact_estimator.training.stages import EarlyStopping
 from contact_estimator.training.trainer import train_model
 
 

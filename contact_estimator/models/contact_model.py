@@ -16,6 +16,7 @@ the training history and the package version. `load` refuses a checkpoint of ano
 package version, a config whose stored hash does not match, or (when `expected_config` is given)
 a config that differs, naming the differing fields.
 """
+import copy
 import datetime
 import math
 import os
@@ -226,16 +227,28 @@ class ContactModel:
             phi = np.concatenate([t_arr[:, None] / npd['t_scale'], np.sin(wt), np.cos(wt)], axis=1)
             state = self._cone(_numpy_state_net(npd, phi, pre, scale).astype(np.float32), cone)
         elif backend == 'torch':
+            net, dev = self._torch_net()
             with torch.no_grad():
-                tt = torch.from_numpy(t_arr)
-                e_rows = torch.from_numpy(e).expand(len(t_arr), -1)
-                s_rows = torch.from_numpy(scale).expand(len(t_arr), -1)
-                c_rows = torch.full((len(t_arr),), float(cone))
-                state = self.net.forward_rows(e_rows, s_rows, tt, c_rows).numpy()
+                tt = torch.from_numpy(t_arr).to(dev)
+                e_rows = torch.from_numpy(e).to(dev).expand(len(t_arr), -1)
+                s_rows = torch.from_numpy(scale).to(dev).expand(len(t_arr), -1)
+                c_rows = torch.full((len(t_arr),), float(cone), device=dev)
+                state = net.forward_rows(e_rows, s_rows, tt, c_rows).cpu().numpy()
         else:
             raise ValueError(f"backend must be 'numpy' or 'torch', got {backend!r}")
         state = state.astype(np.float32, copy=False)
         return state[0] if scalar else state
+
+    def to(self, device) -> 'ContactModel':
+        """Run backend 'torch' on `device` ('cpu', 'cuda[:N]'; refused with the reason when this
+        torch has no such device). The material terms and the numpy backend stay on the CPU."""
+        from contact_estimator.models.device import resolve_device
+        dev = resolve_device(device)
+        self._device = (copy.deepcopy(self.net).to(dev).eval(), dev) if dev.type != 'cpu' else None
+        return self
+
+    def _torch_net(self):
+        return getattr(self, '_device', None) or (self.net, torch.device('cpu'))
 
     def predict_state(self, material, t, backend: str = 'numpy') -> np.ndarray:
         """State (N, 3) (or (3,) for scalar t) as float32."""

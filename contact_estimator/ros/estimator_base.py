@@ -109,7 +109,7 @@ class EstimatorBehaviour(EstimatorDiagnostics, ObserverIO):
 
     def _try_load(self, path: str, at_start: bool = False):
         try:
-            model, info = load_model(path, self.p['backend'], self.p['mode'])
+            model, info = load_model(path, self.p['backend'], self.p['mode'], self.p['device'])
         except Exception as exc:  # noqa: BLE001 - any failure is a reason, not a crash
             reason = f'model not loaded: {exc}'
             if at_start or self.model is None:

@@ -52,7 +52,7 @@ class DescriptorPending(Exception):
                          f'(it takes effect once k, sigma0, mu, v_s are all > 0)')
 
 
-def load_model(path: str, backend: str = 'numpy', mode: str = 'trajectory'):
+def load_model(path: str, backend: str = 'numpy', mode: str = 'trajectory', device: str = 'cpu'):
     """(model, info dict) or raises ValueError/FileNotFoundError with the reason. Mode observer: no
     path (the classical LuGre EKF) or a dynamics checkpoint. Mode trajectory: backend onnx needs an
     .onnx file written by `contact-estimator export`; numpy and torch a trainer checkpoint."""
@@ -77,6 +77,8 @@ def load_model(path: str, backend: str = 'numpy', mode: str = 'trajectory'):
             raise ValueError(f'{path} is an exported ONNX model: set backend:=onnx to run it')
         try:
             model = ContactModel.load(path)
+            if backend == 'torch':
+                model.to(device)          # backend torch on the `device` parameter
         except ValueError as exc:
             if "'contact_estimator.dynamics'" in str(exc):
                 raise ValueError(f'{path} is a dynamics checkpoint (trainer --method dynamics): it has no '

@@ -86,6 +86,9 @@ PARAMS = [
     Param('progress_period', 10.0, 'float', 'log a one-line summary every this many s (0 = never)'),
     Param('backend', 'numpy', 'str',
           "inference: 'numpy' | 'torch' (ContactModel.predict) | 'onnx' (onnxruntime, an exported .onnx)"),
+    Param('device', 'cpu', 'str',
+          "torch device of backend torch: 'cpu' | 'cuda[:N]' (refused at start-up, with the reason, "
+          "when this torch has no such device)"),
     executor_param(),
 ]
 DYNAMIC = {p.name for p in PARAMS if p.dynamic}
@@ -101,6 +104,12 @@ def check_params(p: dict):
     if p['backend'] not in BACKENDS:
         raise ValueError(f'parameter backend must be one of {BACKENDS}, got {p["backend"]!r}')
     check_executor(p['executor'])
+    if p['device'] != 'cpu' and p['backend'] != 'torch':
+        raise ValueError(f'parameter device {p["device"]!r} applies to backend torch, got backend '
+                         f'{p["backend"]!r}')
+    if p['backend'] == 'torch':
+        from contact_estimator.models.device import resolve_device
+        resolve_device(p['device'])
     if p['diagnostics_period'] <= 0:
         raise ValueError('parameter diagnostics_period must be > 0')
     if p['mode'] == 'observer':

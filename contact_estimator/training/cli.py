@@ -112,7 +112,7 @@ def _run(args) -> int:
     from contact_estimator.data.protocol import build_dataset
     from contact_estimator.data.synthetic import synthetic_contact_data
     from contact_estimator.training.config import training_config
-    from contact_estimator.training.stages import resolve_device
+    from contact_estimator.models.device import resolve_device
     from contact_estimator.training.trainer import train_model
     resolve_device(args.device)                 # refuse a bad --device before reading any data
     if args.method == 'dynamics':

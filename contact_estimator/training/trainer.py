@@ -41,6 +41,7 @@ import torch
 
 from contact_estimator.data.protocol import Dataset
 from contact_estimator.models.contact_model import ContactModel
+from contact_estimator.models.device import resolve_device
 from contact_estimator.models.networks import ContactNet, DescriptorNormalizer
 from contact_estimator.models.residuals import RESIDUAL_NAMES
 from contact_estimator.training.config import (
@@ -54,7 +55,6 @@ from contact_estimator.training.objective import Objective, Problem
 from contact_estimator.training.stages import (
     adam_stage,
     lbfgs_stage,
-    resolve_device,
     torch_runtime,
     ude_g_stage,
 )
