@@ -25,7 +25,7 @@ WORLD_FLAGS = {'none': 'lugre_model', 'quadratic': 'quadratic_model', 'hunt_cros
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog='contact-estimator observer', description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest='action', required=True)
     ev = sub.add_parser('eval', help='evaluate the observer and the baselines on the held-out set')
     ev.add_argument('--quick', action='store_true', help='the quick variant (a smoke run)')
