@@ -115,6 +115,27 @@ def config_differences(a: dict, b: dict) -> List[str]:
     return diffs
 
 
+def check_identity(ckpt: dict, source, format_version: int, expected_config: Optional[dict] = None) -> dict:
+    """The stored config of a self-describing checkpoint (model or dynamics), after the checks
+    every checkpoint kind shares: format and package version, the config hash (an altered file),
+    and `expected_config` when given (the differences named); ValueError naming the problem."""
+    if ckpt.get('format_version') != format_version:
+        raise ValueError(f'{source}: checkpoint format_version {ckpt.get("format_version")!r} '
+                         f'differs from the supported {format_version}')
+    if ckpt.get('package_version') != __version__:
+        raise ValueError(f'{source}: checkpoint package_version {ckpt.get("package_version")!r} '
+                         f'differs from this contact_estimator {__version__!r}; retrain the model')
+    cfg = ckpt.get('config')
+    if config_hash(cfg) != ckpt.get('config_hash'):
+        raise ValueError(f'{source}: config_hash {ckpt.get("config_hash")!r} does not match the '
+                         f'stored config (hash {config_hash(cfg)}): the checkpoint was altered')
+    if expected_config is not None and config_hash(expected_config) != ckpt['config_hash']:
+        diffs = config_differences(cfg, expected_config)
+        raise ValueError(f'{source}: checkpoint config differs from the expected config: '
+                         + '; '.join(diffs[:8]) + (f' (+{len(diffs) - 8} more)' if len(diffs) > 8 else ''))
+    return cfg
+
+
 def _descriptor(material) -> np.ndarray:
     if isinstance(material, Material):
         return material.descriptor()
@@ -347,20 +368,7 @@ class ContactModel:
         if not isinstance(ckpt, dict) or ckpt.get('format') != FORMAT:
             raise ValueError(f'{source}: not a contact_estimator model checkpoint '
                              f'(format {ckpt.get("format") if isinstance(ckpt, dict) else type(ckpt)!r})')
-        if ckpt.get('format_version') != FORMAT_VERSION:
-            raise ValueError(f'{source}: checkpoint format_version {ckpt.get("format_version")!r} '
-                             f'differs from the supported {FORMAT_VERSION}')
-        if ckpt.get('package_version') != __version__:
-            raise ValueError(f'{source}: checkpoint package_version {ckpt.get("package_version")!r} '
-                             f'differs from this contact_estimator {__version__!r}; retrain the model')
-        cfg = ckpt['config']
-        if config_hash(cfg) != ckpt.get('config_hash'):
-            raise ValueError(f'{source}: config_hash {ckpt.get("config_hash")!r} does not match the '
-                             f'stored config (hash {config_hash(cfg)}): the checkpoint was altered')
-        if expected_config is not None and config_hash(expected_config) != ckpt['config_hash']:
-            diffs = config_differences(cfg, expected_config)
-            raise ValueError(f'{source}: checkpoint config differs from the expected config: '
-                             + '; '.join(diffs[:8]) + (f' (+{len(diffs) - 8} more)' if len(diffs) > 8 else ''))
+        cfg = check_identity(ckpt, source, FORMAT_VERSION, expected_config)
         method = ckpt['method']
         net = ContactNet(cfg['architecture'], ude=(method == 'ude'), hard_cone=(method == 'pinn_hard'))
         try:

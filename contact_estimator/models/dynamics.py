@@ -43,7 +43,7 @@ from torch import nn
 
 from contact_estimator import __version__
 from contact_estimator.config import config_hash
-from contact_estimator.models.contact_model import config_differences
+from contact_estimator.models.contact_model import check_identity
 from contact_estimator.physics.lugre import F_REF, OMEGA_REF
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
 
@@ -259,20 +259,7 @@ def load_dynamics(path, expected_config: Optional[dict] = None) -> DynamicsModel
         hint = ' (a time-indexed ContactModel: load it with ContactModel.load)' \
             if fmt == 'contact_estimator.model' else ''
         raise ValueError(f'{path}: not a dynamics-model checkpoint (format {fmt!r}){hint}')
-    if ckpt.get('format_version') != FORMAT_VERSION:
-        raise ValueError(f'{path}: checkpoint format_version {ckpt.get("format_version")!r} differs '
-                         f'from the supported {FORMAT_VERSION}')
-    if ckpt.get('package_version') != __version__:
-        raise ValueError(f'{path}: checkpoint package_version {ckpt.get("package_version")!r} '
-                         f'differs from this contact_estimator {__version__!r}; retrain the model')
-    cfg = ckpt.get('config')
-    if config_hash(cfg) != ckpt.get('config_hash'):
-        raise ValueError(f'{path}: config_hash {ckpt.get("config_hash")!r} does not match the stored '
-                         f'config (hash {config_hash(cfg)}): the checkpoint was altered')
-    if expected_config is not None and config_hash(expected_config) != ckpt['config_hash']:
-        diffs = config_differences(cfg, expected_config)
-        raise ValueError(f'{path}: checkpoint config differs from the expected config: '
-                         + '; '.join(diffs[:8]) + (f' (+{len(diffs) - 8} more)' if len(diffs) > 8 else ''))
+    check_identity(ckpt, path, FORMAT_VERSION, expected_config)
     try:
         model = DynamicsModel(ckpt['architecture'])
         model.load_state_dict(ckpt['state_dict'], strict=True)
