@@ -1,7 +1,6 @@
 """Helpers of the study tests: results builders, a multi-node Ray cluster on loopback, and the
 sockets and processes a test started (read from /proc: no tool outside Python needed)."""
 import contextlib
-import ipaddress
 import os
 import shutil
 import socket
@@ -123,64 +122,6 @@ def wait_for(condition, timeout: float, poll: float = 0.1, what: str = 'conditio
         if time.monotonic() > deadline:
             raise TimeoutError(f'{what} not reached within {timeout} s')
         time.sleep(poll)
-
-
-# ----------------------------------------------------------------------------- sockets
-def _hex_address(text: str):
-    host, port = text.split(':')
-    raw = bytes.fromhex(host)
-    if len(raw) == 4:
-        addr = ipaddress.IPv4Address(raw[::-1])
-    else:        # four little-endian 32-bit words
-        addr = ipaddress.IPv6Address(b''.join(raw[i:i + 4][::-1] for i in range(0, 16, 4)))
-    return addr, int(port, 16)
-
-
-def _socket_inodes(pid: int):
-    out = set()
-    try:
-        for fd in os.listdir(f'/proc/{pid}/fd'):
-            try:
-                target = os.readlink(f'/proc/{pid}/fd/{fd}')
-            except OSError:
-                continue
-            if target.startswith('socket:['):
-                out.add(target[8:-1])
-    except OSError:
-        pass
-    return out
-
-
-def inet_sockets(pids):
-    """[(proto, local address, local port, remote address, remote port, state, pid)] of every
-    TCP/UDP socket (v4 and v6) the processes `pids` hold."""
-    owner = {}
-    for pid in pids:
-        for inode in _socket_inodes(pid):
-            owner[inode] = pid
-    rows = []
-    for proto in ('tcp', 'tcp6', 'udp', 'udp6'):
-        try:
-            lines = Path(f'/proc/net/{proto}').read_text().splitlines()[1:]
-        except OSError:
-            continue
-        for line in lines:
-            f = line.split()
-            if f[9] in owner:
-                (la, lp), (ra, rp) = _hex_address(f[1]), _hex_address(f[2])
-                rows.append((proto, la, lp, ra, rp, f[3], owner[f[9]]))
-    return rows
-
-
-def _loopback(addr) -> bool:
-    if isinstance(addr, ipaddress.IPv6Address) and addr.ipv4_mapped is not None:
-        addr = addr.ipv4_mapped
-    return addr.is_loopback
-
-
-def off_loopback(rows):
-    """The sockets bound to, or connected to, anything but loopback."""
-    return [r for r in rows if not _loopback(r[1]) or not (_loopback(r[3]) or r[3].is_unspecified)]
 
 
 # ----------------------------------------------------------------------------- Ray cluster

@@ -7,40 +7,19 @@ socket whose receive queue drains is read by the node. Every such socket must be
 rmw_fastrtps's own LOCALHOST transport keeps (0.0.0.0 and the external address) must never be read.
 Shared memory stays the intra-host data path (the node maps Fast DDS's /dev/shm segments).
 """
-import os
 import signal
 import socket
-import struct
 import time
 
 from node_helpers import output_of, start, stop, wait_for_text
+from proc_sockets import inet_sockets
 
 from contact_estimator.ros.ros_env import PROFILES_ENV, isolated_env, loopback_profile
 
 
 def node_sockets(pid: int):
     """[(proto, address, port, inode)] of the sockets process `pid` holds."""
-    inodes = set()
-    for fd in os.listdir(f'/proc/{pid}/fd'):
-        try:
-            target = os.readlink(f'/proc/{pid}/fd/{fd}')
-        except OSError:
-            continue
-        if target.startswith('socket:['):
-            inodes.add(target[8:-1])
-    out = []
-    for proto in ('udp', 'tcp', 'udp6', 'tcp6'):
-        for line in open(f'/proc/{pid}/net/{proto}').read().splitlines()[1:]:
-            fields = line.split()
-            if fields[9] not in inodes:
-                continue
-            hex_ip, hex_port = fields[1].split(':')
-            if len(hex_ip) == 8:
-                address = socket.inet_ntoa(struct.pack('<I', int(hex_ip, 16)))
-            else:
-                address = socket.inet_ntop(socket.AF_INET6, bytes.fromhex(hex_ip))
-            out.append((proto, address, int(hex_port, 16), fields[9]))
-    return out
+    return [(proto, str(addr), port, inode) for proto, addr, port, *_rest, inode in inet_sockets([pid])]
 
 
 def rx_queue(pid: int, inode: str) -> int:

@@ -5,13 +5,12 @@ import json
 import os
 import threading
 
+from proc_sockets import inet_sockets, off_loopback
 from study_support import (
     FAST_HEALTH_CHECK,
     comparable,
     descendants,
-    inet_sockets,
     loopback_cluster,
-    off_loopback,
     raylet_pid,
     running_cell_pids,
     state_dicts_equal,

@@ -4,7 +4,8 @@ import os
 from pathlib import Path
 
 import pytest
-from study_support import alive, descendants, free_port, inet_sockets, off_loopback, wait_for
+from proc_sockets import inet_sockets, off_loopback
+from study_support import alive, descendants, free_port, wait_for
 
 from contact_estimator.study.ray_session import import_ray, ray_session, resolve_address
 
