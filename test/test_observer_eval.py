@@ -18,7 +18,6 @@ from contact_estimator.observer import evalset
 from contact_estimator.observer.targets import TARGETS, check_all
 from contact_estimator.physics.lugre import PhysicsConfig
 from contact_estimator.physics.materials import load_materials
-from contact_estimator.physics.pushes import simulate_rows
 
 from observer_helpers import tiny_dynamics
 

@@ -9,7 +9,7 @@ Per case: F_n and F_t MAE as ratios to raw, the damping error from 2 s after con
 consistency; `summarise` checks the issue's targets (PASS/FAIL, worst case, the floor beside).
 """
 import math
-from typing import Callable, Dict, List, Optional
+from typing import Callable, Dict, Optional
 
 import numpy as np
 
