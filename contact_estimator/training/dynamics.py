@@ -230,12 +230,12 @@ def prune(model: DynamicsModel, win: Windows, cfg: dict) -> dict:
     Returns {'removed': [(name, ratio)], 'kept': [names], 'rejected': (name, ratio) of the last
     round}."""
     tol = float(cfg['prune']['tol'])
-    base = float(shooting_loss(model, win, cfg)[1])
+    base = float(shooting_loss(model, win, cfg)[1].detach())
     removed, rejected = [], None
     if model.residual is not None and float(model.w_mask.sum()) > 0:
         old = model.w_mask.clone()
         model.w_mask.zero_()
-        loss = float(shooting_loss(model, win, cfg)[1])
+        loss = float(shooting_loss(model, win, cfg)[1].detach())
         if loss / base < 1.0 + tol:
             removed.append(('residual', loss / base))
             base = loss
@@ -245,7 +245,7 @@ def prune(model: DynamicsModel, win: Windows, cfg: dict) -> dict:
         trials = []
         for name, buf, j in _terms(model):
             buf[j] = 0.0
-            trials.append((float(shooting_loss(model, win, cfg)[1]) / base, name, buf, j))
+            trials.append((float(shooting_loss(model, win, cfg)[1].detach()) / base, name, buf, j))
             buf[j] = 1.0
         if not trials:
             break
@@ -281,7 +281,7 @@ def train_dynamics(series: Sequence[MaterialSeries], cfg: dict, seed: int = 0, m
                                            'lr': float(cfg['prune']['refit_lr'])}}
                 hist['refit'] = {k: v for k, v in fit(model, win, rc, seed, progress).items()
                                  if k in ('seconds', 'iters')}
-                hist['refit']['loss'] = float(shooting_loss(model, win, cfg)[1])
+                hist['refit']['loss'] = float(shooting_loss(model, win, cfg)[1].detach())
         hist['c_hat'] = {m.name: float(c) for m, c in
                          zip(win.materials, model.c_hat(win.descriptors).detach().numpy())}
         hist['terms'] = model.terms_in_use()
