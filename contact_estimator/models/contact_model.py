@@ -167,6 +167,7 @@ class ContactModel:
         self.provenance: Dict = {}
         self._cache: Dict[tuple, tuple] = {}
         self._np = None
+        self._device = None          # (net copy, device) of backend torch off the CPU (see to())
 
     # ------------------------------------------------------------------ material handling
     def material(self, name: str) -> Material:
@@ -269,7 +270,7 @@ class ContactModel:
         return self
 
     def _torch_net(self):
-        return getattr(self, '_device', None) or (self.net, torch.device('cpu'))
+        return self._device or (self.net, torch.device('cpu'))
 
     def predict_state(self, material, t, backend: str = 'numpy') -> np.ndarray:
         """State (N, 3) (or (3,) for scalar t) as float32."""
