@@ -2,7 +2,8 @@
 held-out material under a push no model was trained on, replayed from a contact bag (state and
 applied force on their own topics, the state first, as the replay sends them). One estimate per
 input on every output, its 1 sigma and the observer array; the live F_n MAE within 10 % of the
-offline observer on the same stream; a time-indexed checkpoint set at run time is refused.
+offline observer on the same stream; a time-indexed checkpoint set at run time is refused, and
+so is the classical model (model_path '') while an explicit descriptor without c_prior is in use.
 
 Oracles: observer.run_filter (the offline observer) with the same process model on the bag's
 arrays, the ground truth k delta of the stream, raw k delta_meas. Every wait is bounded."""
@@ -14,6 +15,7 @@ from observer_node_helpers import ObserverProbe, replay_params, shift_bag
 from observer_helpers import tiny_dynamics
 
 from contact_estimator.data.topics import DEFAULT_ONSET_NS
+from contact_estimator.physics.materials import DESCRIPTOR_KEYS
 from contact_estimator.ros.observer_core import OBSERVER_FIELDS
 
 
@@ -33,6 +35,8 @@ def test_live_observer_matches_the_offline_observer_on_an_unseen_push(ros_env, t
     probe = ObserverProbe(rclpy_context)
     est = start('estimator_node', 'contact_estimator',
                 {'model_path': str(ckpt), 'material': 'material_3', 'noise_delta': float(std[0]),
+                 # the explicit descriptor of material_3: no damping c_n, the learned c_hat(e) is the prior
+                 **{key: float(getattr(s.material, key)) for key in DESCRIPTOR_KEYS},
                  'noise_v': float(std[1]), 'expected_rate': 0.0, 'diagnostics_period': 0.5}, ros_env, tmp_path, 'obs')
     try:
         probe.spin_until(probe.outputs_matched, 45, 'the estimator outputs')
@@ -43,6 +47,10 @@ def test_live_observer_matches_the_offline_observer_on_an_unseen_push(ros_env, t
         # a time-indexed checkpoint at run time: refused with the reason, the dynamics model stays
         result = probe.set_param('model_path', str(tiny_model))
         assert not result.successful and 'time-indexed ContactModel' in result.reason, result.reason
+        # the classical observer has no damping prior for an explicit descriptor: refused, the
+        # dynamics model stays
+        result = probe.set_param('model_path', '')
+        assert not result.successful and 'damping prior' in result.reason, result.reason
         probe.spin_until(lambda: probe.diags and diag_values(probe.diags[-1])[2].get('estimated') == str(n),
                          10, 'diagnostics counting every estimate')
         vals = diag_values(probe.diags[-1])[2]

@@ -116,6 +116,13 @@ class EstimatorBehaviour(EstimatorDiagnostics, ObserverIO):
                 self.model, self.model_info, self.model_error, self.mode_impl = None, {}, reason, None
             self.get_logger().error(reason)
             return False, reason
+        refusal = '' if at_start or self.material is None else self._material_refusal(self.material, model)
+        if refusal:
+            # the material in use would not run with this model (e.g. classical without a damping
+            # prior for an explicit descriptor): refused, the model in use stays
+            reason = f'model not loaded: {refusal} (material in use: {self.material_label})'
+            self.get_logger().error(reason)
+            return False, reason
         self.model, self.model_info, self.model_error = model, info, ''
         self.mode_impl = make_mode(self.p['mode'], model, self.p['backend'], observer_settings(self.p))
         self.get_logger().info(f'model loaded: {info}')

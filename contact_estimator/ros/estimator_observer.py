@@ -19,6 +19,7 @@ from std_msgs.msg import Float64MultiArray, MultiArrayDimension
 from contact_estimator.ros.estimator_core import stamp_ns
 from contact_estimator.ros.health import InputWatch
 from contact_estimator.ros.observer_core import OBSERVER_FIELDS, ForceSync
+from contact_estimator.ros.estimator_params import observer_settings
 from contact_estimator.ros.stats import Window
 
 
@@ -52,13 +53,15 @@ class ObserverIO:
         if self.p['observer_topic']:
             self.pubs['observer'] = make_pub(Float64MultiArray, self.p['observer_topic'], qos)
 
-    def _material_refusal(self, material) -> str:
-        """'' if the observer can run this material, else why not (no damping prior...)."""
-        if not self.observing or self.model is None:
+    def _material_refusal(self, material, model=None) -> str:
+        """'' if the observer can run this material with `model` (default: the one in use), else
+        why not (no damping prior...)."""
+        model = self.model if model is None else model
+        if not self.observing or model is None:
             return ''
         try:
-            s = self.mode_impl.settings
-            self.model.process_model(material, s.c_prior, s.c_prior_std)
+            s = observer_settings(self.p)
+            model.process_model(material, s.c_prior, s.c_prior_std)
         except ValueError as exc:
             return str(exc)
         return ''
