@@ -63,6 +63,10 @@ workers: 2                 # cells at once on this machine (embedded Ray CPUs / 
 # noise, scope, seed): train it once per such group and continue every cell of it from the result
 # (bit-identical to training it in each cell; false: every cell trains its own, as before).
 share_stage1: true
+# pinn_hard under cone_training `output` trains exactly as the PINN (same weights, bit for bit):
+# derive each pinn_hard cell from the PINN cell of its group and collocation (its checkpoint, the
+# cone at the output) instead of training it again (false: it trains itself)
+derive_hard_cone: true
 gpu_share: 0.5             # with --device cuda: the share of a GPU each cell asks Ray for
 label: null                # a line shown at the top of report.md (variants set it)
 dataset_config: null       # a variant/overrides file of config/dataset.yaml (null: the default)

@@ -9,7 +9,7 @@ from contact_estimator.models.contact_model import ContactModel
 from contact_estimator.models.networks import cone_project
 from contact_estimator.physics.materials import Material, load_materials
 from contact_estimator.training.config import HARD_CONE_METHODS, PHYSICS_METHODS, training_config
-from contact_estimator.training.trainer import train_model
+from contact_estimator.training.trainer import hard_cone_from, train_model
 
 T_DENSE = np.linspace(-1.0, 7.0, 4001)       # 2 ms steps, beyond the 0-2 s training window
 
@@ -106,6 +106,17 @@ def test_hard_cone_training_modes(small):
     for k, v in pinn.net.state_dict().items():
         assert torch.equal(v, hard.net.state_dict()[k]), k
     assert hard.history['stage2']['loss'] == pinn.history['stage2']['loss']
+    # so the pinn_hard of a trained PINN needs no training (the study derives it): the same
+    # model, the same validation loss, the same predictions
+    derived = hard_cone_from(pinn, ds, cfg)
+    assert derived.method == 'pinn_hard' and derived.net.hard_cone
+    assert derived.history['val_loss'] == hard.history['val_loss'] != pinn.history['val_loss']
+    for name in ('material_1', 'material_3'):
+        a, b = hard.predict(name, np.linspace(0.0, 2.0, 201)), derived.predict(name, np.linspace(0.0, 2.0, 201))
+        for ch in ('delta', 'v', 'z', 'f_n', 'f_t'):
+            np.testing.assert_array_equal(getattr(a, ch), getattr(b, ch))
+    with pytest.raises(ValueError, match='needs a trained pinn'):
+        hard_cone_from(hard, ds, cfg)
     through = train_model(ds, 'pinn_hard', training_config('quick', overrides={
         **short, 'architecture': {'output': {'cone_training': 'through'}}}), seed=1, progress=False)
     assert through.history['stage2']['loss'] != pinn.history['stage2']['loss']
@@ -119,3 +130,6 @@ def test_hard_cone_training_modes(small):
         train_model(ds, 'pinn_hard', training_config('quick', overrides={
             **short, 'architecture': {'output': {'cone_training': 'soft'}}}), seed=1,
             progress=False)
+    with pytest.raises(ValueError, match="'through' trains other weights"):
+        hard_cone_from(pinn, ds, training_config('quick', overrides={
+            **short, 'architecture': {'output': {'cone_training': 'through'}}}))

@@ -1,6 +1,6 @@
 """The shared stage 1: one stage-1 training per (density, noise, scope, seed), continued by every
-cell of the group on Ray, with the numbers of cells that train their own; a stage 1 that fails
-fails its group only."""
+cell of the group on Ray, with the numbers of cells that train their own; pinn_hard cells derived
+from their PINN cell with the numbers of one trained; a stage 1 that fails fails its group only."""
 import json
 
 import yaml
@@ -19,22 +19,35 @@ def _silent(*a):
 
 def test_the_quick_study_trains_each_stage1_once_for_its_group(quick_study):
     results = json.loads((quick_study / 'results.json').read_text())
-    cells = [c for c in results['cells'].values()
-             if c['status'] == 'ok' and c['cell']['kind'] != 'classical']   # classical: no stage 1
+    cells = [c for c in results['cells'].values() if c['status'] == 'ok' and
+             c['cell']['kind'] != 'classical' and not c.get('derived_from')]   # no stage 1 of their own
     assert cells and all(c['stage1_shared'] for c in cells)
     groups = {c['stage1_group'] for c in cells}
     assert groups == {group_key(c['cell']) for c in cells} and len(groups) == 2   # interp, extrap
     for g in groups:            # every cell of a group continued from the same stage 1
         assert len({c['stage1_s'] for c in cells if c['stage1_group'] == g}) == 1
+    # every pinn_hard cell is derived from the PINN cell of its group and collocation (not trained)
+    derived = {i: c['derived_from'] for i, c in results['cells'].items() if c.get('derived_from')}
+    hard = {i: c['cell'] for i, c in results['cells'].items() if c['cell']['method'] == 'pinn_hard'}
+    assert hard and sorted(derived) == sorted(hard)
+    for i, h in hard.items():
+        pinn = results['cells'][derived[i]]['cell']
+        assert pinn['method'] == 'pinn' and group_key(pinn) == group_key(h)
+        assert pinn['collocation'] == h['collocation']
     s1 = stage1_sharing(results)
+    assert not any(results['cells'][i]['stage1_shared'] or results['cells'][i]['net_evaluations']
+                   for i in derived)
     assert (s1['trainings'], s1['cells']) == (2, len(cells))
     assert s1['seconds'] < s1['unshared_seconds']
-    assert 'stage-1 trainings for' in (quick_study / 'report.md').read_text()
+    report = (quick_study / 'report.md').read_text()
+    assert 'stage-1 trainings for' in report
+    assert f'{len(derived)} pinn_hard cells derived from the PINN cell' in report
 
 
 def test_shared_stage1_gives_the_numbers_of_cells_that_train_their_own(quick_study, tmp_path):
     """Two cells of the quick study's interp group, each training its own stage 1 (--no-share-
-    stage1): the same records and the same weights as the shared run."""
+    stage1), pinn_hard without its PINN so trained, not derived: the same records and the same
+    weights as the shared run (whose pinn_hard is derived from its PINN)."""
     cfg_path = tmp_path / 'two.yaml'
     cfg_path.write_text(yaml.safe_dump({'extends': 'study.quick', 'ude': {'conditions': []},
                                         'classical': {'methods': []},
@@ -47,6 +60,8 @@ def test_shared_stage1_gives_the_numbers_of_cells_that_train_their_own(quick_stu
     shared = json.loads((quick_study / 'results.json').read_text())
     ids = sorted(own['cells'])
     assert len(ids) == 2 and not any(own['cells'][i]['stage1_shared'] for i in ids)
+    assert not any(own['cells'][i].get('derived_from') for i in ids)
+    assert any(shared['cells'][i].get('derived_from') for i in ids)
     assert comparable(own, ids) == comparable(shared, ids)
     for i in ids:
         assert state_dicts_equal(out / 'cells' / f'{i}.pt', quick_study / 'cells' / f'{i}.pt')

@@ -91,7 +91,8 @@ class SpawnPoolExecutor:
 
 
 def _timed_quick_study(executor: str, workers: int) -> dict:
-    cfg = dict(load_study_config(quick=True), share_stage1=executor == 'ray_shared')
+    cfg = dict(load_study_config(quick=True), share_stage1=executor == 'ray_shared',
+               derive_hard_cone=False)      # like for like: the process pool trains every cell
     runner = SpawnPoolExecutor(workers) if executor == 'pool' else None
     with tempfile.TemporaryDirectory(prefix='bench_study_') as tmp:
         t0 = time.perf_counter()

@@ -157,39 +157,54 @@ def run_stage1(cell: dict, payload: CellPayload) -> Stage1Outcome:
                              error=f'{type(exc).__name__}: {exc}')
 
 
-def run_cell(cell: dict, payload: CellPayload, stage1: Optional[Stage1Outcome] = None
-             ) -> CellOutcome:
+def run_cell(cell: dict, payload: CellPayload, stage1: Optional[Stage1Outcome] = None,
+             pinn: Optional[CellOutcome] = None) -> CellOutcome:
     """Train + evaluate one cell (from its group's shared stage 1 if given); never raises (a
-    failed cell is an outcome, the study goes on)."""
+    failed cell is an outcome, the study goes on). `pinn`: for a pinn_hard cell, the outcome of
+    the PINN cell of the same group and collocation: the model is derived from its checkpoint
+    (training.hard_cone_from; cone_training 'output' only), not trained again."""
     t0 = time.perf_counter()
     where = worker_identity()
     if stage1 is not None and not stage1.ok:
         return failed_outcome(cell, f'stage 1 of group {stage1.group} failed: {stage1.error}',
                               0.0, '', where)
+    if pinn is not None and pinn.status != 'ok':
+        return failed_outcome(cell, f'its PINN cell {pinn.cell.get("id")} failed: {pinn.error}',
+                              0.0, '', where)
     try:
         if cell.get('kind') == 'classical':       # no training: study.classical
             return _classical(cell, payload, t0, where)
         with _OneThread():
-            return _train_and_evaluate(cell, payload, t0, where, stage1)
+            return _train_and_evaluate(cell, payload, t0, where, stage1, pinn)
     except Exception as exc:  # noqa: BLE001 - reported with its traceback in results.json
         return failed_outcome(cell, f'{type(exc).__name__}: {exc}', time.perf_counter() - t0,
                               traceback.format_exc(), where)
 
 
 def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict,
-                        stage1: Optional[Stage1Outcome]) -> CellOutcome:
+                        stage1: Optional[Stage1Outcome], pinn: Optional[CellOutcome] = None
+                        ) -> CellOutcome:
     import torch
 
     from contact_estimator.physics.lugre import PhysicsConfig
     from contact_estimator.study.evaluate import evaluate_model
-    from contact_estimator.training.trainer import train_model
+    from contact_estimator.training.trainer import hard_cone_from, train_model
     c0 = time.process_time()
     ds = _dataset(cell, payload)
     coll = cell['collocation'] if cell['collocation'] != 'none' else 'paper'
     t_train = time.perf_counter()
-    model = train_model(ds, cell['method'], payload.training_cfg, seed=cell['seed'],
-                        collocation=coll, progress=False, **train_kwargs(payload.device),
-                        stage1=None if stage1 is None else stage1.result)
+    if pinn is not None:
+        from contact_estimator.models.contact_model import ContactModel
+        if cell['method'] != 'pinn_hard' or pinn.cell.get('method') != 'pinn' or \
+                group_key(pinn.cell) != group_key(cell) or pinn.cell.get('collocation') != cell['collocation']:
+            raise ValueError(f'cell {cell["id"]} cannot be derived from cell {pinn.cell.get("id")}')
+        base = ContactModel.from_checkpoint(torch.load(io.BytesIO(pinn.checkpoint), map_location='cpu',
+                                                       weights_only=True), payload.training_cfg)
+        model = hard_cone_from(base, ds, payload.training_cfg)
+    else:
+        model = train_model(ds, cell['method'], payload.training_cfg, seed=cell['seed'],
+                            collocation=coll, progress=False, **train_kwargs(payload.device),
+                            stage1=None if stage1 is None else stage1.result)
     train_s = time.perf_counter() - t_train
     phys = PhysicsConfig.from_config(payload.dataset_cfg)
     recs, arrays = evaluate_model(model, ds, payload.data, phys, cell, payload.cfg)
@@ -206,7 +221,11 @@ def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict
             # CPU seconds of this cell (its own stage 1 included when not shared) and of the
             # shared stage 1 it continued from
             'cpu_s': round(time.process_time() - c0, 3),
-            'stage1_cpu_s': round(stage1.cpu_s, 3) if stage1 is not None else None}
+            'stage1_cpu_s': round(stage1.cpu_s, 3) if stage1 is not None else None,
+            'derived_from': None}
+    if pinn is not None:        # derived: no training of its own (the PINN cell counts that)
+        info.update(stage_s={}, net_evaluations=0, stage1_shared=False, stage1_s=0.0,
+                    stage1_evaluations=0, stage1_cpu_s=None, derived_from=pinn.cell.get('id'))
     buf = io.BytesIO()
     torch.save(model.to_checkpoint({'study_config_hash': payload.config_hash, 'cell': cell['id']}),
                buf)

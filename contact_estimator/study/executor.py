@@ -15,6 +15,12 @@ group is a task that takes its result as an argument — Ray starts a cell when 
 (on any node; the result travels as an object). Without it, every cell trains its own stage 1.
 Classical cells (study.classical) train nothing and run at once, outside the groups.
 
+With `derive_hard_cone` (the default; under cone_training 'output' only) a pinn_hard cell whose
+PINN cell (same group and collocation) runs in the same study is not trained: its task takes the
+PINN cell's outcome and derives the model from its checkpoint (training.hard_cone_from: the same
+weights, bit for bit, with the cone at the output), saving one PINN training per group and
+collocation. A pinn_hard cell whose PINN is already done (a resumed study) trains itself.
+
 An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
 `slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
 benchmark's baseline (bench.study.SpawnPoolExecutor, the process pool the study used before Ray:
@@ -37,11 +43,11 @@ MAX_RETRIES = 3        # Ray reruns a cell whose worker or node died (not an exc
 
 
 # ----------------------------------------------------------------------------- Ray
-def ray_cell(cell: dict, payload: CellPayload, stage1=None) -> CellOutcome:
-    """The Ray task of one cell: run_cell (from its group's stage 1, resolved by Ray), tagged
-    with the node that ran it."""
+def ray_cell(cell: dict, payload: CellPayload, stage1=None, pinn=None) -> CellOutcome:
+    """The Ray task of one cell: run_cell (from its group's stage 1 and, for a derived pinn_hard
+    cell, its PINN cell's outcome, both resolved by Ray), tagged with the node that ran it."""
     import ray
-    outcome = run_cell(cell, payload, stage1)
+    outcome = run_cell(cell, payload, stage1, pinn)
     outcome.where['node_id'] = ray.get_runtime_context().get_node_id()
     return outcome
 
@@ -54,6 +60,14 @@ def ray_stage1(cell: dict, payload: CellPayload):
 def trains(cell: dict) -> bool:
     """Whether a cell trains a model (a classical cell does not: no stage 1 to wait for)."""
     return cell.get('kind') != 'classical'
+
+
+def derivable(cells: List[dict]) -> Dict[str, str]:
+    """{pinn_hard cell id: id of the PINN cell it is derived from} for the pinn_hard cells whose
+    PINN (same group and collocation) is among `cells`."""
+    pinns = {(group_key(c), c['collocation']): c['id'] for c in cells if c.get('method') == 'pinn'}
+    return {c['id']: pinns[(group_key(c), c['collocation'])] for c in cells
+            if c.get('method') == 'pinn_hard' and (group_key(c), c['collocation']) in pinns}
 
 
 def stage1_groups(cells: Iterable[dict]) -> Dict[str, List[dict]]:
@@ -70,9 +84,11 @@ class RayExecutor:
     name = 'ray'
 
     def __init__(self, address: Optional[str] = None, workers: int = 2, device: str = 'cpu',
-                 gpu_share: float = 0.5, max_retries: int = MAX_RETRIES, share_stage1: bool = True):
+                 gpu_share: float = 0.5, max_retries: int = MAX_RETRIES, share_stage1: bool = True,
+                 derive_hard_cone: bool = True):
         self.address, self.workers, self.device = address, int(workers), device
         self.share_stage1 = bool(share_stage1)
+        self.derive_hard_cone = bool(derive_hard_cone)
         self.gpu_share = float(gpu_share) if device == 'cuda' else 0.0
         self.max_retries = int(max_retries)
         self.info: Optional[ClusterInfo] = None
@@ -100,24 +116,31 @@ class RayExecutor:
     def describe(self) -> str:
         return self.info.describe() if self.info else 'ray'
 
-    def submit(self, ray, payload_ref, cells: List[dict]) -> Dict:
-        """Submit the cells (after their groups' stage-1 tasks); {cell ref: cell}."""
+    def submit(self, ray, payload_ref, cells: List[dict], derive: bool = False) -> Dict:
+        """Submit the cells (after their groups' stage-1 tasks; with `derive`, each derivable
+        pinn_hard cell after its PINN cell, whose outcome it takes); {cell ref: cell}."""
         opts = dict(num_cpus=1, num_gpus=self.gpu_share, max_retries=self.max_retries)
         task = ray.remote(ray_cell).options(**opts)
-        if not self.share_stage1:
-            return {task.remote(cell, payload_ref): cell for cell in cells}
-        s1_task = ray.remote(ray_stage1).options(**opts)
-        groups = stage1_groups(c for c in cells if trains(c))
-        s1 = {g: s1_task.remote(members[0], payload_ref) for g, members in groups.items()}
-        out = {task.remote(cell, payload_ref): cell for cell in cells if not trains(cell)}
-        out.update({task.remote(cell, payload_ref, s1[g]): cell for g, members in groups.items()
-                    for cell in members})
+        derived = derivable(cells) if derive else {}
+        if self.share_stage1:
+            s1_task = ray.remote(ray_stage1).options(**opts)
+            groups = stage1_groups(c for c in cells if trains(c))
+            s1 = {g: s1_task.remote(members[0], payload_ref) for g, members in groups.items()}
+        refs, out = {}, {}
+        for cell in (c for c in cells if c['id'] not in derived):
+            stage1 = s1[group_key(cell)] if self.share_stage1 and trains(cell) else None
+            refs[cell['id']] = ref = task.remote(cell, payload_ref, stage1)
+            out[ref] = cell
+        out.update({task.remote(cell, payload_ref, None, refs[derived[cell['id']]]): cell
+                    for cell in cells if cell['id'] in derived})
         return out
 
     def map(self, payload: CellPayload, cells: Iterable[dict]) -> Iterator[CellOutcome]:
+        from contact_estimator.training.trainer import cone_training
         ray = import_ray(loopback=self.address is None)
         ref = ray.put(payload)          # the ground truth travels once, as an object
-        pending = self.submit(ray, ref, list(cells))
+        derive = self.derive_hard_cone and cone_training(payload.training_cfg) == 'output'
+        pending = self.submit(ray, ref, list(cells), derive)
         while pending:          # leaving early: the session's end stops what is outstanding
             ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
             for done in ready:
@@ -132,9 +155,11 @@ class RayExecutor:
 
 
 def make_executor(workers: int = 2, address: Optional[str] = None, device: str = 'cpu',
-                  gpu_share: float = 0.5, share_stage1: bool = True) -> RayExecutor:
+                  gpu_share: float = 0.5, share_stage1: bool = True,
+                  derive_hard_cone: bool = True) -> RayExecutor:
     if workers < 1:
         raise ValueError(f'--workers must be >= 1, got {workers}')
     if device == 'cuda' and not 0 < gpu_share <= 1:
         raise ValueError(f'--gpu-share must be in (0, 1], got {gpu_share}')
-    return RayExecutor(address, workers, device, gpu_share, share_stage1=share_stage1)
+    return RayExecutor(address, workers, device, gpu_share, share_stage1=share_stage1,
+                       derive_hard_cone=derive_hard_cone)

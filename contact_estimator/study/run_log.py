@@ -38,8 +38,8 @@ def stage1_sharing(results: dict) -> dict:
     records the seconds of the stage 1 it continued from)."""
     groups, shared, spent, unshared = {}, 0, 0.0, 0.0
     for info in (results.get('cells') or {}).values():
-        if info.get('status') != 'ok' or 'stage1_s' not in info:
-            continue
+        if info.get('status') != 'ok' or 'stage1_s' not in info or info.get('derived_from'):
+            continue         # a derived pinn_hard cell ran no stage 1 (derived_text)
         unshared += info['stage1_s']
         if info.get('stage1_shared'):
             shared += 1
@@ -61,6 +61,18 @@ def stage1_text(results: dict) -> str:
             f'min (every cell its own): {saved / 60:.1f} min of compute saved')
 
 
+def derived_text(results: dict) -> str:
+    """The pinn_hard cells derived from their PINN cell, and the training time that saved."""
+    cells = results.get('cells') or {}
+    derived = [i for i in cells.values() if i.get('status') == 'ok' and i.get('derived_from')]
+    if not derived:
+        return ''
+    saved = sum(float((cells.get(i['derived_from']) or {}).get('train_s', 0.0)) for i in derived)
+    return (f'- {len(derived)} pinn_hard cells derived from the PINN cell of their group and '
+            f'collocation (the same weights, the cone at the output; not trained again): '
+            f'{saved / 60:.1f} min of training saved')
+
+
 def run_lines(results: dict, R: Results, counts: CellCounts) -> list:
     cfg, grid = R.cfg, R.cfg.get('grid') or {}
     missing = counts.missing
@@ -80,9 +92,7 @@ def run_lines(results: dict, R: Results, counts: CellCounts) -> list:
         + (f' ({", ".join(missing[:10])}{"…" if len(missing) > 10 else ""})' if missing else '')
         + f'; summed cell wall time {wall / 60:.1f} min' + run_log_text(results.get('runs')),
     ]
-    s1 = stage1_text(results)
-    if s1:
-        lines.append(s1)
+    lines += [text for text in (stage1_text(results), derived_text(results)) if text]
     lines += [
         '- Cells trained at (git commit, models-code hash): ' + counts.provenance(),
         f'- Training preset: {(cfg.get("training") or {}).get("preset")}; versions: '

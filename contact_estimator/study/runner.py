@@ -194,7 +194,8 @@ def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool 
     workers = int(workers if workers is not None else cfg.get('workers', 2))
     share = float(gpu_share if gpu_share is not None else cfg.get('gpu_share', 0.5))
     runner = executor or make_executor(workers, address, device, share,
-                                       share_stage1=bool(cfg.get('share_stage1', True)))
+                                       share_stage1=bool(cfg.get('share_stage1', True)),
+                                       derive_hard_cone=bool(cfg.get('derive_hard_cone', True)))
     plan = plan_study(cfg, out_dir, log)
     store = CellStore(plan.out_dir, plan.results, plan.config_hash, worker_identity(), log)
     write_results(plan.path, plan.results)

@@ -8,7 +8,7 @@ from contact_estimator.training.config import (
                                                PRESETS,
                                                training_config,
 )
-from contact_estimator.training.trainer import Stage1Result, train_model, train_stage1
+from contact_estimator.training.trainer import Stage1Result, hard_cone_from, train_model, train_stage1
 
 __all__ = ['COLLOCATIONS', 'HARD_CONE_METHODS', 'METHODS', 'PHYSICS_METHODS', 'PRESETS',
-           'Stage1Result', 'train_model', 'train_stage1', 'training_config']
+           'Stage1Result', 'hard_cone_from', 'train_model', 'train_stage1', 'training_config']

@@ -3,6 +3,7 @@
     train_model(dataset, method, train_cfg, seed, collocation='paper', progress=True,
                 device='cpu', stage1=None) -> ContactModel
     train_stage1(dataset, train_cfg, seed, progress=True, device='cpu') -> Stage1Result
+    hard_cone_from(pinn_model, dataset, train_cfg) -> ContactModel   (pinn_hard without training)
 
 Methods: 'data' (MSE on the state channels), 'pinn' (+ adaptive-weighted R1..R3), 'pinn_penalty'
 (+ friction-cone / negative-normal-force penalty), 'pinn_hard' (PINN whose friction cone holds by
@@ -39,6 +40,7 @@ from typing import Dict, Optional
 import numpy as np
 import torch
 
+from contact_estimator.config import config_hash
 from contact_estimator.data.protocol import Dataset
 from contact_estimator.models.contact_model import ContactModel
 from contact_estimator.models.device import resolve_device
@@ -232,6 +234,36 @@ def _continue(stage1: Stage1Result, prob: Problem, method: str, cfg: dict, seed:
 
 
 CONE_TRAINING = ('output', 'through')
+
+
+def hard_cone_from(pinn: ContactModel, dataset: Dataset, train_cfg=None) -> ContactModel:
+    """The 'pinn_hard' model of a trained 'pinn' under architecture.output.cone_training 'output'
+    (the default), without training: that method trains exactly as the PINN (the same weights, bit
+    for bit: test_hard_cone), so only the delivered output differs (the cone projection) and with
+    it the validation loss. `dataset` and `train_cfg`: those the PINN was trained with (checked by
+    config hash). The study derives its pinn_hard cells this way instead of training the PINN twice."""
+    cfg = resolve_config(train_cfg)
+    if pinn.method != 'pinn':
+        raise ValueError(f'hard_cone_from: needs a trained pinn, got method {pinn.method!r}')
+    if cone_training(cfg) != 'output':
+        raise ValueError("hard_cone_from: cone_training 'through' trains other weights than the PINN; "
+                         "train pinn_hard itself")
+    if config_hash(pinn.config) != config_hash(cfg):
+        raise ValueError('hard_cone_from: the PINN was trained with another training config')
+    history = copy.deepcopy(pinn.history)
+    with torch_runtime(cfg, int(history.get('seed', 0))):
+        net = ContactNet(cfg['architecture'], hard_cone=True)
+        net.load_state_dict(pinn.net.state_dict(), strict=True)
+        net.eval()
+        obj = Objective(net, Problem(dataset, 'pinn_hard', cfg, history.get('collocation', 'paper')),
+                        'pinn_hard', cfg)
+        history['val_loss'] = obj.val_loss()
+    history.update(method='pinn_hard', derived_from='pinn')
+    model = ContactModel(net, 'pinn_hard', cfg, dataset.materials, history, dict(dataset.condition),
+                         extra=copy.deepcopy(pinn.extra))
+    model.provenance = dict(pinn.provenance)
+    history['summary'] = summary_line(model) + ' (derived from the pinn: same weights, cone at the output)'
+    return model
 
 
 def cone_training(cfg: dict) -> str:
