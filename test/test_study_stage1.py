@@ -82,3 +82,24 @@ def test_a_failed_stage1_fails_its_group_and_the_rest_goes_on(tmp_path):
         assert o.status == 'failed'
         assert o.error.startswith(f'stage 1 of group {group_key(cell)} failed: ValueError')
         assert 'bogus' in o.error
+
+
+def test_a_resumed_study_derives_pinn_hard_from_the_pinn_cell_of_an_earlier_run(quick_study, tmp_path):
+    """The PINN cell done in a first run, pinn_hard added to the grid and the study resumed in the
+    same folder: the pinn_hard cell is derived from the PINN's checkpoint on disk, with the records
+    and weights of the quick study's (trained in the same run as its PINN)."""
+    out = tmp_path / 'resumed'
+    for methods in (['pinn'], ['pinn', 'pinn_hard']):
+        cfg_path = tmp_path / f'{len(methods)}.yaml'
+        cfg_path.write_text(yaml.safe_dump({'extends': 'study.quick', 'ude': {'conditions': []},
+                                            'classical': {'methods': []},
+                                            'grid': {'methods': methods, 'scopes': ['interp']}}))
+        assert study.main(['--config', str(cfg_path), '--workers', '2', '--no-progress',
+                           '--no-figures', '--out', str(out)]) == 0
+    res = json.loads((out / 'results.json').read_text())
+    shared = json.loads((quick_study / 'results.json').read_text())
+    (hard,) = [i for i, c in res['cells'].items() if c['cell']['method'] == 'pinn_hard']
+    (pinn,) = [i for i, c in res['cells'].items() if c['cell']['method'] == 'pinn']
+    assert res['cells'][hard]['derived_from'] == pinn and len(res['runs']) == 2
+    assert comparable(res, [hard, pinn]) == comparable(shared, [hard, pinn])
+    assert state_dicts_equal(out / 'cells' / f'{hard}.pt', quick_study / 'cells' / f'{hard}.pt')

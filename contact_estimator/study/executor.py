@@ -19,7 +19,8 @@ With `derive_hard_cone` (the default; under cone_training 'output' only) a pinn_
 PINN cell (same group and collocation) runs in the same study is not trained: its task takes the
 PINN cell's outcome and derives the model from its checkpoint (training.hard_cone_from: the same
 weights, bit for bit, with the cone at the output), saving one PINN training per group and
-collocation. A pinn_hard cell whose PINN is already done (a resumed study) trains itself.
+collocation. In a resumed study, a pinn_hard cell whose PINN cell finished in an earlier run is
+derived from that cell's checkpoint (cells/<id>.pt, read by the runner: `done`).
 
 An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
 `slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
@@ -62,10 +63,11 @@ def trains(cell: dict) -> bool:
     return cell.get('kind') != 'classical'
 
 
-def derivable(cells: List[dict]) -> Dict[str, str]:
-    """{pinn_hard cell id: id of the PINN cell it is derived from} for the pinn_hard cells whose
-    PINN (same group and collocation) is among `cells`."""
-    pinns = {(group_key(c), c['collocation']): c['id'] for c in cells if c.get('method') == 'pinn'}
+def derivable(cells: List[dict], done: Iterable[dict] = ()) -> Dict[str, str]:
+    """{pinn_hard cell id: id of the PINN cell it is derived from} for the pinn_hard cells of
+    `cells` whose PINN (same group and collocation) is among `cells` or the `done` cells."""
+    pinns = {(group_key(c), c['collocation']): c['id'] for c in list(done) + list(cells)
+             if c.get('method') == 'pinn'}
     return {c['id']: pinns[(group_key(c), c['collocation'])] for c in cells
             if c.get('method') == 'pinn_hard' and (group_key(c), c['collocation']) in pinns}
 
@@ -116,12 +118,15 @@ class RayExecutor:
     def describe(self) -> str:
         return self.info.describe() if self.info else 'ray'
 
-    def submit(self, ray, payload_ref, cells: List[dict], derive: bool = False) -> Dict:
+    def submit(self, ray, payload_ref, cells: List[dict], derive: bool = False,
+               done: Optional[Dict[str, CellOutcome]] = None) -> Dict:
         """Submit the cells (after their groups' stage-1 tasks; with `derive`, each derivable
-        pinn_hard cell after its PINN cell, whose outcome it takes); {cell ref: cell}."""
+        pinn_hard cell after its PINN cell, whose outcome it takes: the running cell's, or one of
+        `done`, the outcomes of PINN cells finished earlier); {cell ref: cell}."""
         opts = dict(num_cpus=1, num_gpus=self.gpu_share, max_retries=self.max_retries)
         task = ray.remote(ray_cell).options(**opts)
-        derived = derivable(cells) if derive else {}
+        done = done or {}
+        derived = derivable(cells, [o.cell for o in done.values()]) if derive else {}
         if self.share_stage1:
             s1_task = ray.remote(ray_stage1).options(**opts)
             groups = stage1_groups(c for c in cells if trains(c))
@@ -131,16 +136,20 @@ class RayExecutor:
             stage1 = s1[group_key(cell)] if self.share_stage1 and trains(cell) else None
             refs[cell['id']] = ref = task.remote(cell, payload_ref, stage1)
             out[ref] = cell
-        out.update({task.remote(cell, payload_ref, None, refs[derived[cell['id']]]): cell
-                    for cell in cells if cell['id'] in derived})
+        for cell in (c for c in cells if c['id'] in derived):
+            pid = derived[cell['id']]
+            out[task.remote(cell, payload_ref, None, refs[pid] if pid in refs else done[pid])] = cell
         return out
 
-    def map(self, payload: CellPayload, cells: Iterable[dict]) -> Iterator[CellOutcome]:
+    def map(self, payload: CellPayload, cells: Iterable[dict],
+            done: Optional[Dict[str, CellOutcome]] = None) -> Iterator[CellOutcome]:
+        """The outcomes of `cells` as they finish; `done`: outcomes (with checkpoints) of PINN
+        cells finished in an earlier run, to derive pinn_hard cells from."""
         from contact_estimator.training.trainer import cone_training
         ray = import_ray(loopback=self.address is None)
         ref = ray.put(payload)          # the ground truth travels once, as an object
         derive = self.derive_hard_cone and cone_training(payload.training_cfg) == 'output'
-        pending = self.submit(ray, ref, list(cells), derive)
+        pending = self.submit(ray, ref, list(cells), derive, done)
         while pending:          # leaving early: the session's end stops what is outstanding
             ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
             for done in ready:

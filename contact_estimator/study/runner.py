@@ -27,11 +27,11 @@ import sys
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import List, Optional
+from typing import Dict, List, Optional
 
-from contact_estimator.study.cell_task import CellPayload, train_kwargs, worker_identity
+from contact_estimator.study.cell_task import CellOutcome, CellPayload, train_kwargs, worker_identity
 from contact_estimator.study.cells import expand_cells, study_hash, versions
-from contact_estimator.study.executor import make_executor
+from contact_estimator.study.executor import derivable, make_executor
 from contact_estimator.study.results import SCHEMA, CellStore, load_results, write_results
 
 
@@ -134,11 +134,26 @@ def make_payload(plan: StudyPlan, device: str) -> CellPayload:
                        training_cfg=plan.training_cfg, config_hash=plan.config_hash, device=device)
 
 
+def done_pinns(plan: StudyPlan) -> Dict[str, CellOutcome]:
+    """{id: outcome with checkpoint} of the PINN cells finished in an earlier run that a pinn_hard
+    cell to run can be derived from (its checkpoint still in cells/)."""
+    cells = plan.results.get('cells') or {}
+    done = [dict(info['cell'], id=cid) for cid, info in cells.items()
+            if info.get('status') == 'ok' and info['cell'].get('method') == 'pinn'
+            and (plan.out_dir / 'cells' / f'{cid}.pt').is_file()]
+    todo = {c['id'] for c in plan.todo}
+    wanted = {pid for pid in derivable(plan.todo, done).values() if pid not in todo}
+    return {c['id']: CellOutcome(cell=c, status='ok', wall_s=0.0,
+                                 checkpoint=(plan.out_dir / 'cells' / f"{c['id']}.pt").read_bytes())
+            for c in done if c['id'] in wanted}
+
+
 def execute(plan: StudyPlan, executor, store: CellStore, device: str, progress: bool, log) -> None:
     """Run the plan's cells on `executor`, storing each outcome as it arrives."""
     payload = make_payload(plan, device)
     bar = progress_bar_cells(len(plan.todo), progress)
-    stream = executor.map(payload, plan.todo)
+    done = done_pinns(plan) if getattr(executor, 'derive_hard_cone', False) else {}
+    stream = executor.map(payload, plan.todo, done) if done else executor.map(payload, plan.todo)
     try:
         for outcome in stream:
             store.record(outcome)
