@@ -40,6 +40,10 @@ prune:
   # less than `tol` (relative) without it; then the kept terms are refitted
   enabled: true
   tol: 0.03
+  # the best candidate of a round that fails `tol` is refitted without it (refit_iters) and goes
+  # if the refitted loss is within `tol` (correlated terms, e.g. y|y| and y^3 on one push, stand in
+  # for each other: without one, not refitted, the loss overstates its need); false: no refit check
+  refit_check: true
   refit_iters: 100
   refit_lr: 2.0e-3
 log_every: 25              # iterations between progress lines

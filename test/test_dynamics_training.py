@@ -66,6 +66,33 @@ def test_pruning_keeps_what_the_data_need():
     assert max(hist['substeps']) <= 16
 
 
+def test_pruning_refits_a_correlated_term_before_it_keeps_it():
+    """On quadratic-damping data y^3 stands in for part of y|y|: switched off without a refit the
+    loss rises above the tolerance, refitted it does not, so the term goes (prune.refit_check) and
+    y|y| stays; without the refit check (the same fitted model) y^3 is kept."""
+    import copy
+    from contact_estimator.training.dynamics import dynamics_config, fit, prune, training_series
+    dcfg = load_config('dataset', 'dataset.quadratic')
+    mats = [m for m in load_materials() if m.name in ('material_1', 'material_4', 'material_5')]
+    series = training_series(synthetic_contact_data(mats, dcfg), 0.01, 'relative', 1)
+    cfg = dynamics_config('quick', overrides={'architecture': {'damping': 'monotone', 'residual': False},
+                                              'optimiser': {'iters': 120}, 'prune': {'refit_iters': 60}})
+    win = build_windows(series, ('delta', 'v'), int(cfg['shooting']['window']), int(cfg['shooting']['stride']))
+    torch.manual_seed(0)
+    model = DynamicsModel({**cfg['architecture'], 'mass': 1.0})
+    fit(model, win, cfg, 0, progress=False)
+    fitted = copy.deepcopy(model.state_dict())
+    tol = cfg['prune']['tol']
+    checked = {name: (before, after, gone) for name, before, after, gone in prune(model, win, cfg)['refit_checked']}
+    before, after, gone = checked['a3']
+    assert before >= 1.0 + tol > after and gone
+    assert model.terms_in_use()['a2'] and not model.terms_in_use()['a3']
+    assert checked['a2'][1] >= 1.0 + tol and not checked['a2'][2]       # y|y| is needed
+    model.load_state_dict(fitted)
+    plain = prune(model, win, {**cfg, 'prune': {**cfg['prune'], 'refit_check': False}})
+    assert model.terms_in_use()['a3'] and plain['refit_checked'] == [] and plain['rejected'][0] == 'a3'
+
+
 def test_trainer_cli_on_a_split_bag(tmp_path):
     mats = [m for m in load_materials() if m.name in ('material_1', 'material_4', 'material_3')]
     cfg = load_config('dataset', overrides={'time': {'t_end': 2.0}})

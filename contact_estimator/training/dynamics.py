@@ -219,17 +219,32 @@ def _terms(model: DynamicsModel):
     return [t for t in out if float(t[1][t[2]]) > 0]
 
 
+def _refit(model: DynamicsModel, win: Windows, cfg: dict, seed: int, progress: bool = False) -> dict:
+    """prune.refit_iters Adam iterations at prune.refit_lr on the terms in use (SINDy's refit)."""
+    rc = {**cfg, 'optimiser': {**cfg['optimiser'], 'iters': int(cfg['prune']['refit_iters']),
+                               'lr': float(cfg['prune']['refit_lr'])}}
+    with torch.enable_grad():
+        return fit(model, win, rc, seed, progress)
+
+
 @torch.no_grad()
-def prune(model: DynamicsModel, win: Windows, cfg: dict) -> dict:
+def prune(model: DynamicsModel, win: Windows, cfg: dict, seed: int = 0) -> dict:
     """Greedy backward elimination of single terms (SINDy-style sequential thresholding): the
     whole residual first, then, round by round, the one term (a2, a3, each dictionary function)
     whose removal raises the training shooting data loss least, while that rise is below
     prune.tol. On data the LuGre structure explains the extra terms only fit noise and go, so the
     learned process model is not less exact than the classical one; with an effect, spurious terms
     go too (a conservative x^2 force of 0.1 N biases F_n by 0.1 N: ~0.2x raw on stiff materials).
+    prune.refit_check: the best candidate of a round that fails the tolerance is refitted without
+    it (prune.refit_iters) and removed if the refitted loss is within the tolerance (correlated
+    terms such as y|y| and y^3 on one push stand in for each other, so the loss without one,
+    not refitted, overstates what it is needed for); otherwise its weights are restored.
     Returns {'removed': [(name, ratio)], 'kept': [names], 'rejected': (name, ratio) of the last
-    round}."""
+    round, 'refit_checked': [(name, ratio unrefitted, ratio refitted, removed)]}."""
+    import copy
     tol = float(cfg['prune']['tol'])
+    refit_check = bool(cfg['prune'].get('refit_check', False)) and int(cfg['prune']['refit_iters']) > 0
+    checked = []
     base = float(shooting_loss(model, win, cfg)[1].detach())
     removed, rejected = [], None
     if model.residual is not None and float(model.w_mask.sum()) > 0:
@@ -250,13 +265,26 @@ def prune(model: DynamicsModel, win: Windows, cfg: dict) -> dict:
         if not trials:
             break
         ratio, name, buf, j = min(trials, key=lambda x: x[0])
+        if ratio >= 1.0 + tol and refit_check:
+            state = copy.deepcopy(model.state_dict())
+            buf[j] = 0.0
+            _refit(model, win, cfg, seed)
+            refitted = float(shooting_loss(model, win, cfg)[1].detach()) / base
+            checked.append((name, ratio, refitted, refitted < 1.0 + tol))
+            if refitted < 1.0 + tol:
+                removed.append((name, refitted))
+                base *= refitted
+                continue
+            model.load_state_dict(state)
+            ratio = refitted
         if ratio >= 1.0 + tol:
             rejected = (name, ratio)
             break
         buf[j] = 0.0
         removed.append((name, ratio))
         base *= ratio
-    return {'removed': removed, 'kept': [t[0] for t in _terms(model)], 'rejected': rejected}
+    return {'removed': removed, 'kept': [t[0] for t in _terms(model)], 'rejected': rejected,
+            'refit_checked': checked}
 
 
 def train_dynamics(series: Sequence[MaterialSeries], cfg: dict, seed: int = 0, mass: float = 1.0,
@@ -273,13 +301,11 @@ def train_dynamics(series: Sequence[MaterialSeries], cfg: dict, seed: int = 0, m
         model = DynamicsModel({**cfg['architecture'], 'mass': float(mass)})
         hist = fit(model, win, cfg, seed, progress)
         if cfg['prune']['enabled']:
-            hist['pruned'] = prune(model, win, cfg)
+            hist['pruned'] = prune(model, win, cfg, seed)
             refit = int(cfg['prune']['refit_iters'])
             if hist['pruned']['removed'] and hist['pruned']['kept'] and refit > 0:
                 # refit the terms that stay (SINDy's least-squares refit after thresholding)
-                rc = {**cfg, 'optimiser': {**cfg['optimiser'], 'iters': refit,
-                                           'lr': float(cfg['prune']['refit_lr'])}}
-                hist['refit'] = {k: v for k, v in fit(model, win, rc, seed, progress).items()
+                hist['refit'] = {k: v for k, v in _refit(model, win, cfg, seed, progress).items()
                                  if k in ('seconds', 'iters')}
                 hist['refit']['loss'] = float(shooting_loss(model, win, cfg)[1].detach())
         hist['c_hat'] = {m.name: float(c) for m, c in
