@@ -19,7 +19,7 @@ import time
 import traceback
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, Iterable, List, Optional, Tuple
 
 DEVICES = ('cpu', 'cuda')
 
@@ -109,6 +109,15 @@ def group_key(cell: dict) -> str:
     return f"{cell['density']}_n{cell['noise']:g}_{cell['scope']}_s{cell['seed']}"
 
 
+def derivable(cells: List[dict], done: Iterable[dict] = ()) -> Dict[str, str]:
+    """{pinn_hard cell id: id of the PINN cell it is derived from} for the pinn_hard cells of
+    `cells` whose PINN (same group and collocation) is among `cells` or the `done` cells."""
+    pinns = {(group_key(c), c['collocation']): c['id'] for c in list(done) + list(cells)
+             if c.get('method') == 'pinn'}
+    return {c['id']: pinns[(group_key(c), c['collocation'])] for c in cells
+            if c.get('method') == 'pinn_hard' and (group_key(c), c['collocation']) in pinns}
+
+
 @dataclass
 class Stage1Outcome:
     """The shared stage 1 of a group: `result` (training.Stage1Result) or the error."""
@@ -195,8 +204,7 @@ def _train_and_evaluate(cell: dict, payload: CellPayload, t0: float, where: dict
     t_train = time.perf_counter()
     if pinn is not None:
         from contact_estimator.models.contact_model import ContactModel
-        if cell['method'] != 'pinn_hard' or pinn.cell.get('method') != 'pinn' or \
-                group_key(pinn.cell) != group_key(cell) or pinn.cell.get('collocation') != cell['collocation']:
+        if derivable([cell], [pinn.cell]) != {cell['id']: pinn.cell.get('id')}:
             raise ValueError(f'cell {cell["id"]} cannot be derived from cell {pinn.cell.get("id")}')
         base = ContactModel.from_checkpoint(torch.load(io.BytesIO(pinn.checkpoint), map_location='cpu',
                                                        weights_only=True), payload.training_cfg)

@@ -32,6 +32,7 @@ from typing import Dict, Iterable, Iterator, List, Optional
 from contact_estimator.study.cell_task import (
     CellOutcome,
     CellPayload,
+    derivable,
     failed_outcome,
     group_key,
     run_cell,
@@ -61,15 +62,6 @@ def ray_stage1(cell: dict, payload: CellPayload):
 def trains(cell: dict) -> bool:
     """Whether a cell trains a model (a classical cell does not: no stage 1 to wait for)."""
     return cell.get('kind') != 'classical'
-
-
-def derivable(cells: List[dict], done: Iterable[dict] = ()) -> Dict[str, str]:
-    """{pinn_hard cell id: id of the PINN cell it is derived from} for the pinn_hard cells of
-    `cells` whose PINN (same group and collocation) is among `cells` or the `done` cells."""
-    pinns = {(group_key(c), c['collocation']): c['id'] for c in list(done) + list(cells)
-             if c.get('method') == 'pinn'}
-    return {c['id']: pinns[(group_key(c), c['collocation'])] for c in cells
-            if c.get('method') == 'pinn_hard' and (group_key(c), c['collocation']) in pinns}
 
 
 def stage1_groups(cells: Iterable[dict]) -> Dict[str, List[dict]]:
@@ -152,8 +144,8 @@ class RayExecutor:
         pending = self.submit(ray, ref, list(cells), derive, done)
         while pending:          # leaving early: the session's end stops what is outstanding
             ready, _ = ray.wait(list(pending), num_returns=1, timeout=POLL_S)
-            for done in ready:
-                yield self._outcome(ray, done, pending.pop(done))
+            for ref_ready in ready:
+                yield self._outcome(ray, ref_ready, pending.pop(ref_ready))
 
     @staticmethod
     def _outcome(ray, ref, cell: dict) -> CellOutcome:

@@ -29,9 +29,10 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Dict, List, Optional
 
-from contact_estimator.study.cell_task import CellOutcome, CellPayload, train_kwargs, worker_identity
+from contact_estimator.study.cell_task import (CellOutcome, CellPayload, derivable, train_kwargs,
+                                               worker_identity)
 from contact_estimator.study.cells import expand_cells, study_hash, versions
-from contact_estimator.study.executor import derivable, make_executor
+from contact_estimator.study.executor import make_executor
 from contact_estimator.study.results import SCHEMA, CellStore, load_results, write_results
 
 
