@@ -174,15 +174,19 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
 
 
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
-        collocations=('paper', 'dense')) -> dict:
+        collocations=('paper', 'dense'), stage3_max_iter=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
-    trained on all and reported on every training material)."""
+    trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
+    iterations (default: the training config's)."""
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
         dcfg = load_config('dataset')
         mats = load_materials()
-        cfg = training_config('quick' if quick else None, overrides={'runtime': {'threads': 1}})
+        over = {'runtime': {'threads': 1}}
+        if stage3_max_iter is not None:
+            over['schedule'] = {'stage3': {'max_iter': int(stage3_max_iter)}}
+        cfg = training_config('quick' if quick else None, overrides=over)
         if quick:
             mats = [m for m in mats if m.name in ('material_1', 'material_2', 'material_3')]
             dcfg = deep_update(dcfg, {'time': {'t_end': 2.0}})
@@ -190,6 +194,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         names = materials or (['material_2'] if quick else
                               [m.name for m in mats if m.split == 'train'])
         out = {'noise': NOISE, 'seed': SEED, 'threads': 1, 'preset': cfg.get('preset'),
+               'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
                'baseline_materials': list(names),
                'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
                             'lbfgs_iters': 100 if quick else LBFGS_ITERS,
@@ -216,10 +221,12 @@ def main(argv=None) -> int:
                    choices=['dense', 'sparse'], help='data densities (default: both)')
     p.add_argument('--collocations', nargs='+', default=['paper', 'dense'],
                    choices=['paper', 'dense'], help="our PINN's collocations (default: both)")
+    p.add_argument('--stage3-max-iter', type=int, default=None, metavar='N',
+                   help="our PINN's L-BFGS iterations (default: config/training.yaml's)")
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
-    json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations)),
-              sys.stdout, indent=1)
+    json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
+                  args.stage3_max_iter), sys.stdout, indent=1)
     print()
     return 0
 
