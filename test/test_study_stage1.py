@@ -34,6 +34,8 @@ def test_the_quick_study_trains_each_stage1_once_for_its_group(quick_study):
         pinn = results['cells'][derived[i]]['cell']
         assert pinn['method'] == 'pinn' and group_key(pinn) == group_key(h)
         assert pinn['collocation'] == h['collocation']
+        # in the PINN's own task (the same worker process), not queued behind the other cells
+        assert results['cells'][i]['worker'] == results['cells'][derived[i]]['worker']
     s1 = stage1_sharing(results)
     assert not any(results['cells'][i]['stage1_shared'] or results['cells'][i]['net_evaluations']
                    for i in derived)

@@ -16,11 +16,12 @@ group is a task that takes its result as an argument — Ray starts a cell when 
 Classical cells (study.classical) train nothing and run at once, outside the groups.
 
 With `derive_hard_cone` (the default; under cone_training 'output' only) a pinn_hard cell whose
-PINN cell (same group and collocation) runs in the same study is not trained: its task takes the
-PINN cell's outcome and derives the model from its checkpoint (training.hard_cone_from: the same
-weights, bit for bit, with the cone at the output), saving one PINN training per group and
-collocation. In a resumed study, a pinn_hard cell whose PINN cell finished in an earlier run is
-derived from that cell's checkpoint (cells/<id>.pt, read by the runner: `done`).
+PINN cell (same group and collocation) runs in the same study is not trained: the PINN cell's
+task derives it right after training (training.hard_cone_from on the PINN's checkpoint: the same
+weights, bit for bit, with the cone at the output) and returns both outcomes, saving one PINN
+training per group and collocation. In a resumed study, a pinn_hard cell whose PINN cell finished
+in an earlier run is derived from that cell's checkpoint (cells/<id>.pt, read by the runner:
+`done`), in tasks submitted before the rest.
 
 An executor is a context manager (start / stop what runs the cells) with `map(payload, cells)`,
 `slots` (cells at once), `describe()` and `name`; run_study takes any such object, e.g. the
@@ -52,6 +53,17 @@ def ray_cell(cell: dict, payload: CellPayload, stage1=None, pinn=None) -> CellOu
     outcome = run_cell(cell, payload, stage1, pinn)
     outcome.where['node_id'] = ray.get_runtime_context().get_node_id()
     return outcome
+
+
+def ray_cell_and_hard(cell: dict, payload: CellPayload, stage1, hard_cell: dict):
+    """The Ray task of a PINN cell and of the pinn_hard cell derived from it (two returns): the
+    derived cell runs as soon as its PINN is trained, in the same worker (as a task of its own it
+    would wait for a free CPU at the back of the queue)."""
+    import ray
+    outcome = run_cell(cell, payload, stage1)
+    hard = run_cell(hard_cell, payload, None, outcome)
+    outcome.where['node_id'] = hard.where['node_id'] = ray.get_runtime_context().get_node_id()
+    return outcome, hard
 
 
 def ray_stage1(cell: dict, payload: CellPayload):
@@ -113,8 +125,8 @@ class RayExecutor:
     def submit(self, ray, payload_ref, cells: List[dict], derive: bool = False,
                done: Optional[Dict[str, CellOutcome]] = None) -> Dict:
         """Submit the cells (after their groups' stage-1 tasks; with `derive`, each derivable
-        pinn_hard cell after its PINN cell, whose outcome it takes: the running cell's, or one of
-        `done`, the outcomes of PINN cells finished earlier); {cell ref: cell}."""
+        pinn_hard cell in its PINN cell's task, or, its PINN finished earlier, from that outcome
+        of `done`, first); {cell ref: cell}."""
         opts = dict(num_cpus=1, num_gpus=self.gpu_share, max_retries=self.max_retries)
         task = ray.remote(ray_cell).options(**opts)
         done = done or {}
@@ -123,14 +135,23 @@ class RayExecutor:
             s1_task = ray.remote(ray_stage1).options(**opts)
             groups = stage1_groups(c for c in cells if trains(c))
             s1 = {g: s1_task.remote(members[0], payload_ref) for g, members in groups.items()}
-        refs, out = {}, {}
+        out = {}
+        # first the cells derived from a PINN finished earlier (seconds each, nothing to wait for)
+        for cell in (c for c in cells if derived.get(c['id']) in done):
+            out[task.remote(cell, payload_ref, None, done[derived[cell['id']]])] = cell
+        hard_of = {}            # PINN cell id: the pinn_hard cell derived in the PINN's task
+        for cell in cells:
+            pid = derived.get(cell['id'])
+            if pid is not None and pid not in done:
+                hard_of[pid] = cell
+        pair = ray.remote(ray_cell_and_hard).options(**opts, num_returns=2)
         for cell in (c for c in cells if c['id'] not in derived):
             stage1 = s1[group_key(cell)] if self.share_stage1 and trains(cell) else None
-            refs[cell['id']] = ref = task.remote(cell, payload_ref, stage1)
-            out[ref] = cell
-        for cell in (c for c in cells if c['id'] in derived):
-            pid = derived[cell['id']]
-            out[task.remote(cell, payload_ref, None, refs[pid] if pid in refs else done[pid])] = cell
+            if cell['id'] in hard_of:      # the PINN and, in the same task, its pinn_hard
+                ref, ref_hard = pair.remote(cell, payload_ref, stage1, hard_of[cell['id']])
+                out[ref], out[ref_hard] = cell, hard_of[cell['id']]
+            else:
+                out[task.remote(cell, payload_ref, stage1)] = cell
         return out
 
     def map(self, payload: CellPayload, cells: Iterable[dict],
