@@ -96,9 +96,12 @@ def test_a_signal_cancels_the_outstanding_cells_and_keeps_the_finished_ones(tmp_
     tmp = tempfile.mkdtemp(prefix='cesig-', dir='/tmp')      # the run's TMPDIR: Ray's temp in it
     try:
         env = dict(os.environ, TMPDIR=tmp, PYTHONUNBUFFERED='1')
+        # SIGINT at its default in the child, as in a terminal: a suite started in the background
+        # (`make test &`) inherits SIGINT ignored, and Python then leaves it ignored
         proc = subprocess.Popen([sys.executable, '-m', 'contact_estimator.cli', 'study', '--config',
                                  str(cfg_path), '--workers', '2', '--no-progress', '--out', str(out)],
-                                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                                env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
         try:
             def one_done():
                 try:
