@@ -8,7 +8,7 @@ Everything is computed from results.json (study.runner); the paper's numbers com
 (sample std, ddof = 1; n = number of seeds shown where it is not the full grid).
 """
 from pathlib import Path
-from typing import Sequence
+from typing import Optional, Sequence
 
 from contact_estimator.study.format import md_table
 from contact_estimator.study.method import method_lines
@@ -80,12 +80,27 @@ def title_lines(cfg: dict, counts: CellCounts) -> list:
     return parts
 
 
+def schedule_text(training: Optional[dict]) -> str:
+    """The default training schedule in words, with where it departs from the paper's Table 5."""
+    sched = (training or {}).get('schedule') or {}
+    lr1 = (sched.get('stage1') or {}).get('lr')
+    iters = (sched.get('stage3') or {}).get('max_iter')
+    if lr1 is None or iters is None:
+        return "the default of config/training.yaml"
+    return (f"the default of config/training.yaml (Table 5 sizes and epochs; stage-1 lr {lr1:g} and "
+            f"{iters} L-BFGS iterations, the paper: 1e-4 and 300)")
+
+
 def summary_lines(R: Results, counts: CellCounts, figures: Sequence) -> list:
     """The first page: what was run, Fig. 1, the verdicts, the classical comparison."""
     grid = R.cfg.get('grid') or {}
-    preset = (R.cfg.get('training') or {}).get('preset') or "the paper's (Table 5)"
+    preset = (R.cfg.get('training') or {}).get('preset') or schedule_text(R.cfg.get('training_resolved'))
+    learned = [c for c in counts.ok if (c.get('cell') or {}).get('kind') != 'classical']
+    classical = len(counts.ok) - len(learned)
     parts = ['## Summary', '',
-             f'{len(counts.ok)} trained models: {len(R.conditions)} conditions (density × noise × '
+             f'{len(learned)} trained models'
+             + (f' and {classical} classical estimator cells' if classical else '')
+             + f': {len(R.conditions)} conditions (density × noise × '
              f'scope), methods {grid.get("methods")}, collocation {grid.get("collocation")}, seeds '
              f'{R.seeds}, training schedule: {preset}'
              + (' — **quick preset (smoke run, not for conclusions)**' if R.cfg.get('quick') else '')
