@@ -45,7 +45,7 @@ def test_report_only_rewrites_the_same_report(quick_study, tmp_path):
     assert (out / 'report.md').read_text() == (quick_study / 'report.md').read_text()
 
 
-@pytest.mark.parametrize('folder', ['docs/results', 'docs/results/physics_weight10'])
+@pytest.mark.parametrize('folder', ['docs/results', 'docs/results/physics_weight10', 'docs/results/rerun'])
 def test_committed_report_renders_byte_identically_from_its_results(folder):
     """The committed report (its figure links: the PNGs committed next to it) is exactly what
     build_report makes of the committed results.json."""

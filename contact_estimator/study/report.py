@@ -87,6 +87,8 @@ def schedule_text(training: Optional[dict]) -> str:
     iters = (sched.get('stage3') or {}).get('max_iter')
     if lr1 is None or iters is None:
         return "the default of config/training.yaml"
+    if float(lr1) == 1e-4 and int(iters) == 300:
+        return "the paper's (Table 5)"
     return (f"the default of config/training.yaml (Table 5 sizes and epochs; stage-1 lr {lr1:g} and "
             f"{iters} L-BFGS iterations, the paper: 1e-4 and 300)")
 
