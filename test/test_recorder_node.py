@@ -5,6 +5,7 @@ Recorded bags are read back with independent readers (rosbags, the mcap library)
 """
 import signal
 import subprocess
+import time
 
 import numpy as np
 import yaml
@@ -130,9 +131,13 @@ def test_recorder_leaves_out_the_replaying_nodes_own_events(ros_env, tmp_path, r
                 probe.spin_until(lambda: all(
                     'contact_replay' in [i.node_name for i in probe.node.get_publishers_info_by_topic(t)]
                     for t in ('/rosout', '/parameter_events')), 20, "the replay's own event publishers")
-                # A parameter event of the replay node while it runs (it accepts any set).
-                req = SetParameters.Request(parameters=[Parameter('progress_period', value=3.0).to_parameter_msg()])
-                assert probe.call(SetParameters, '/contact_replay/set_parameters', req).results[0].successful
+                # Parameter events of the replay node while it runs (it accepts any set). The graph
+                # the probe sees is not the recorder's match, which can lag behind it: five events,
+                # 0.4 s apart, so that the recorder has matched the replay's writer for some of them.
+                for i in range(5):
+                    req = SetParameters.Request(parameters=[Parameter('progress_period', value=3.0 + i).to_parameter_msg()])
+                    assert probe.call(SetParameters, '/contact_replay/set_parameters', req).results[0].successful
+                    time.sleep(0.4)
                 chatter = probe.node.create_subscription(String, '/chatter', lambda _m: None, 10)
                 assert wait_exit(rep, 60) == 0, output_of(rep)
                 probe.node.destroy_subscription(chatter)
