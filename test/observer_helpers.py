@@ -43,15 +43,18 @@ def ratios(s: MaterialSeries, out: dict):
 
 
 @functools.lru_cache(maxsize=None)
-def tiny_dynamics(damping='linear', residual=False, unmodelled='none'):
+def tiny_dynamics(damping='linear', residual=False, unmodelled='none', stride=None, refit_iters=None):
     """(model, history, training series): a small dynamics model trained on three training
-    materials' paper push (sigma 0.01), seconds on one thread."""
+    materials' paper push (sigma 0.01), seconds on one thread; stride: one shooting window every
+    `stride` samples, refit_iters: of the pruning (default: the quick preset's)."""
     from contact_estimator.training.dynamics import dynamics_config, train_dynamics, training_series
     dcfg = load_config('dataset', None if unmodelled == 'none' else f'dataset.{unmodelled}')
     mats = [m for m in load_materials() if m.name in ('material_1', 'material_4', 'material_5')]
     data = synthetic_contact_data(mats, dcfg)
     series = training_series(data, 0.01, 'relative', 1)
     cfg = dynamics_config('quick', overrides={'architecture': {'damping': damping, 'residual': residual},
-                                              'optimiser': {'iters': 120}})
+                                              'optimiser': {'iters': 120},
+                                              **({'shooting': {'stride': stride}} if stride else {}),
+                                              **({'prune': {'refit_iters': refit_iters}} if refit_iters else {})})
     model, hist = train_dynamics(series, cfg, seed=0, progress=False)
     return model, hist, series, cfg

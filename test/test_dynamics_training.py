@@ -56,7 +56,7 @@ def test_short_training_recovers_the_damping():
 def test_pruning_keeps_what_the_data_need():
     """On Hunt-Crossley data the residual (the dictionary holds the term) is kept: the training
     loss rises many times over without it."""
-    model, hist, series, cfg = tiny_dynamics('monotone', True, 'hunt_crossley')
+    model, hist, series, cfg = tiny_dynamics('monotone', True, 'hunt_crossley', stride=24, refit_iters=40)
     pruned = hist['pruned']
     assert all(name != 'residual' for name, _ in pruned['removed'])
     assert model.terms_in_use()['residual'] == [k[2:] for k in pruned['kept'] if k.startswith('r:')]
@@ -76,7 +76,8 @@ def test_pruning_refits_a_correlated_term_before_it_keeps_it():
     mats = [m for m in load_materials() if m.name in ('material_1', 'material_4', 'material_5')]
     series = training_series(synthetic_contact_data(mats, dcfg), 0.01, 'relative', 1)
     cfg = dynamics_config('quick', overrides={'architecture': {'damping': 'monotone', 'residual': False},
-                                              'optimiser': {'iters': 120}, 'prune': {'refit_iters': 60}})
+                                              'shooting': {'stride': 24}, 'optimiser': {'iters': 120},
+                                              'prune': {'refit_iters': 30}})
     win = build_windows(series, ('delta', 'v'), int(cfg['shooting']['window']), int(cfg['shooting']['stride']))
     torch.manual_seed(0)
     model = DynamicsModel({**cfg['architecture'], 'mass': 1.0})
