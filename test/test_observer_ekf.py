@@ -208,3 +208,31 @@ def test_unrolled_covariance_equals_the_generic_one():
         f.P = P0
         f._propagate_cov_generic(0.01)
         np.testing.assert_allclose(fast, np.array(f.P), rtol=1e-12, atol=1e-18)
+
+
+def test_force_interpolation_exact_on_grid_corners_and_smooth_at_inflections():
+    """ForceInterpolator against the force itself (the oracle): exact on piecewise-linear commands
+    with knots on the sample grid (single corners, two-sample rises, 3-sample ramps), and at the
+    inflection of a smooth onset within the cubic's own error (not the linear fallback's)."""
+    from contact_estimator.observer.force import ForceInterpolator
+    from contact_estimator.physics.pushes import Onset, PiecewiseLinear
+    dt = 0.01
+    t = dt * np.arange(301)
+
+    def errors(force):
+        f = np.asarray(force(t), float)
+        fi = ForceInterpolator('cubic')
+        err = []
+        for i in range(1, len(t)):
+            fm = fi.mid(dt, f[i - 1], f[i])
+            fm = 0.5 * (f[i - 1] + f[i]) if fm is None else fm
+            err.append(abs(fm - float(force(t[i - 1] + dt / 2))))
+        return np.array(err)
+
+    stairs = PiecewiseLinear((0.0, 0.5, 0.52, 1.0, 1.01, 1.5, 1.53, 2.0, 2.5, 3.0),
+                             (0.0, 0.0, 120.0, 120.0, 378.0, 378.0, 36.0, 50.0, 10.0, 10.0))
+    assert errors(stairs).max() < 1e-9 * 378.0
+    onset = Onset(lambda _t: 90.0, 0.5)        # 0.2 s C2 fade-in to 90 N
+    e = errors(onset)
+    mid_rise = slice(53, 70)                  # past the start's kink, around the inflection
+    assert e[mid_rise].max() < 0.01           # the cubic: ~0.007 N; linear there: 0.06 N

@@ -26,11 +26,17 @@ class ForceInterpolator:
     three otherwise), midpoint error ~0.04 dt^4 |F''''|; 'quadratic': the parabola through three
     (~0.06 dt^3 |F'''|: at 3 Hz and 100 N a force error of ~0.04 N, of the order of the velocity
     noise on stiff materials, which biased c by 1-2 % in the prototype); 'linear' (dt^2/8 |F''|).
-    With 'cubic' and 'quadratic' a kink detector falls back to linear when one of two consecutive
-    second differences is below 5 % of the other (a straight segment next to a corner: a step or
-    ramp corner on the sample grid, where a polynomial would overshoot), which is exact for
-    piecewise-linear commands on the grid. A force transient faster than the force topic cannot be
-    reconstructed by any causal rule (record applied_force faster, or band-limit onsets)."""
+    With 'cubic' and 'quadratic' a kink detector falls back to linear where the stencil crosses a
+    corner of a piecewise-linear command (a step or ramp corner on the sample grid, where a
+    polynomial would overshoot; linear is exact there): one of the last two second differences
+    is below 5 % of the larger, or a sign flip follows a straight segment (0, B, -B: the two corners
+    of a two-sample rise), unless the last three or four second differences lie on a line (each
+    third difference at most half the largest): a smooth force whose F'' crosses zero (an
+    inflection). The earlier rule (one of the last two below 5 % of the other) fell back at
+    inflections (e.g. -0.06 N instead of +0.001 N at the inflection of a 0.2 s onset to 90 N) and
+    kept the cubic on the second corner of a two-sample rise (1/16 of the rise off: 24 N on a
+    step of 258 N). A force transient faster than the force topic cannot be reconstructed by any
+    causal rule (record applied_force faster, or band-limit onsets)."""
 
     def __init__(self, mode: str = 'cubic'):
         if mode not in FORCE_INTERP:
@@ -39,7 +45,25 @@ class ForceInterpolator:
         self.reset()
 
     def reset(self):
-        self.f, self.dts, self.d_prev = [], [], None
+        self.f, self.dts, self.d_hist = [], [], []
+
+    @staticmethod
+    def _corner(ds) -> bool:
+        """Does the polynomial stencil cross a corner? ds: the last second differences, newest
+        first (up to four)."""
+        if len(ds) < 2:
+            return False
+        d, dp = ds[0], ds[1]
+        dpp = ds[2] if len(ds) > 2 else None
+        big = max(abs(x) for x in ds[:3])
+        if big <= 0.0:
+            return False
+        small = 0.05 * big
+        if not (min(abs(d), abs(dp)) < small or (dpp is not None and abs(dpp) < small and d * dp < 0.0)):
+            return False
+        # second differences on a line: a smooth force whose F'' crosses zero, not a corner
+        line = [abs(ds[i] - 2.0 * ds[i + 1] + ds[i + 2]) <= 0.5 * big for i in range(len(ds) - 2)]
+        return not (line and all(line))
 
     def mid(self, dt: float, f_prev: float, f_now: float):
         if self.mode == 'linear':
@@ -48,15 +72,13 @@ class ForceInterpolator:
         if self.f:
             dtp, fpp = self.dts[-1], self.f[-1]
             d = 2.0 * ((f_now - f_prev) / dt - (f_prev - fpp) / dtp) / (dt + dtp)
-            dp = self.d_prev
-            big = max(abs(d), abs(dp)) if dp is not None else 0.0
-            if not (big > 0.0 and min(abs(d), abs(dp)) < 0.05 * big):
+            self.d_hist = [d] + self.d_hist[:3]
+            if not self._corner(self.d_hist):
                 if (self.mode == 'cubic' and len(self.f) >= 2 and abs(dtp - dt) < 1e-9 * dt
                         and abs(self.dts[-2] - dt) < 1e-9 * dt):
                     fm = 0.0625 * self.f[-2] - 0.3125 * fpp + 0.9375 * f_prev + 0.3125 * f_now
                 else:
                     fm = 0.5 * (f_prev + f_now) - d * dt * dt / 8.0
-            self.d_prev = d
         self.f = (self.f + [f_prev])[-2:]
         self.dts = (self.dts + [dt])[-2:]
         return fm
