@@ -18,7 +18,10 @@ OUTSIDE = {'outside_1': Material('outside_1', 500.0, 25.0, 50.0, 0.25, 0.02, 'ze
            'outside_3': Material('outside_3', 30000.0, 300.0, 1000.0, 0.85, 0.0015, 'zero_shot')}
 
 
-def material(name: str) -> Material:
+def material(name) -> Material:
+    """A material by name (the table or OUTSIDE), or a Material as it is."""
+    if isinstance(name, Material):
+        return name
     return OUTSIDE[name] if name in OUTSIDE else lookup(load_materials(), name)
 
 

@@ -2,6 +2,7 @@
 of its discrete map, any dt works, channels and R are configurable, the outputs are consistent,
 and the UKF comparison (the EKF's known abrupt-start failure)."""
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -208,6 +209,28 @@ def test_unrolled_covariance_equals_the_generic_one():
         f.P = P0
         f._propagate_cov_generic(0.01)
         np.testing.assert_allclose(fast, np.array(f.P), rtol=1e-12, atol=1e-18)
+
+
+def test_substeps_follow_the_stiffening_of_nonlinear_damping():
+    """A staircase with two-sample rises on quadratic damping (k 3000, c_n 160; 0.6 m/s after a
+    258 N step): the true process model's EKF keeps c within 1 % and its NIS per sample bounded.
+    With the substep count chosen at the step's start only (v = 0: 2 substeps), RK4 was unstable
+    at the end's damping (NIS 16 700, c 23 % off)."""
+    from contact_estimator.observer.baselines import truth_process_model
+    from contact_estimator.physics.lugre import Unmodelled
+    from contact_estimator.physics.materials import Material
+    from contact_estimator.physics.pushes import PiecewiseLinear
+    m = Material('stiffening', 3000.0, 160.0, 300.0, 0.5, 0.005, 'zero_shot')
+    eff = Unmodelled('quadratic')
+    push = PiecewiseLinear((0.0, 0.5, 0.52, 2.5, 2.52, 4.5, 4.52, 6.0),
+                           (0.0, 0.0, 120.0, 120.0, 378.0, 378.0, 36.0, 36.0))
+    s, std = stream(m, forcing=push, t_end=6.0, effect=eff)
+    pm = replace(truth_process_model(m, eff), n_params=2, c_prior_std=0.3)
+    out, _ = _run(s, std, pm)
+    after = s.t >= 1.0
+    assert np.max(np.abs(out['c'][after] / m.c_n - 1)) < 0.01
+    assert np.max(out['nis'][after]) < 60.0
+    assert ratios(s, out)[0] < 0.15
 
 
 def test_force_interpolation_exact_on_grid_corners_and_smooth_at_inflections():

@@ -208,15 +208,11 @@ class ContactEKF:
             ez * dz_v + hz * (ed_v - dd_v), ez * dz_a + hz * (ed_a - dd_a),
             ez * dz_b + hz * (ed_b - dd_b), ez * dz_z)
 
-    def predict(self, dt: float, f0: float, f1: float, fm: Optional[float] = None):
-        """Propagate over dt; F_ext runs from f0 to f1 (through fm at dt/2 when given, else
-        linearly). Phi is the exact Jacobian of this discrete map."""
+    def _steps(self, n_sub: int, dt: float, rho1: float, rho2: float, f0: float, q1: float, q2: float):
+        """n_sub RK4 substeps over dt from the current state, F_ext = f0 + u (q1 + u q2) on
+        u in [0, 1]: the end (delta, v, z) and the tangent-linear map T."""
         d, v, z = self.x[0], self.x[1], self.x[2]
-        rho1, rho2 = self._rho()
-        _, a, b, _, _ = self.model.accel(d, v, rho1, rho2, f0)
-        n_sub = self._n_sub(dt, a, b)
         h = dt / n_sub
-        q1, q2 = (f1 - f0, 0.0) if fm is None else (4.0 * fm - 3.0 * f0 - f1, 2.0 * (f0 + f1 - 2.0 * fm))
         T = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
         fa = f0
         for i in range(n_sub):
@@ -224,6 +220,25 @@ class ContactEKF:
             fb = f0 + w * (q1 + w * q2)
             d, v, z, T = self._substep(h, d, v, z, rho1, rho2, fa, f0 + u * (q1 + u * q2), fb, T)
             fa = fb
+        return d, v, z, T
+
+    def predict(self, dt: float, f0: float, f1: float, fm: Optional[float] = None):
+        """Propagate over dt; F_ext runs from f0 to f1 (through fm at dt/2 when given, else
+        linearly). Phi is the exact Jacobian of this discrete map."""
+        rho1, rho2 = self._rho()
+        _, a, b, _, _ = self.model.accel(self.x[0], self.x[1], rho1, rho2, f0)
+        n_sub = self._n_sub(dt, a, b)
+        q1, q2 = (f1 - f0, 0.0) if fm is None else (4.0 * fm - 3.0 * f0 - f1, 2.0 * (f0 + f1 - 2.0 * fm))
+        while True:
+            d, v, z, T = self._steps(n_sub, dt, rho1, rho2, f0, q1, q2)
+            # the step count from the end state too: nonlinear damping stiffens with |v| (a step
+            # of F from rest: 2 substeps chosen at v = 0 were unstable at the end's 0.6 m/s)
+            _, a, b, _, _ = self.model.accel(d, v, rho1, rho2, f1)
+            n_end = self._n_sub(dt, a, b)
+            if n_end <= n_sub or n_sub >= MAX_SUB:
+                break
+            n_sub = min(MAX_SUB, max(n_end, 2 * n_sub))
+        self.n_sub = n_sub
         self.x[0], self.x[1], self.x[2] = d, v, z
         dd_d, dd_v, dd_a, dd_b, dv_d, dv_v, dv_a, dv_b, dz_d, dz_v, dz_a, dz_b, dz_z = T
         if self.p == 1:        # one parameter scales g1 + g2: its column is the sum (linearity)
