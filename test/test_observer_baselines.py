@@ -58,3 +58,20 @@ def test_time_indexed_model_gets_the_time_since_contact():
     out = bl.time_indexed(Clock(), s.material, s.t, 0.5)
     assert np.all(out['f_n'][s.t < 0.5] == 0)
     np.testing.assert_allclose(out['f_n'][s.t >= 0.5], 100.0 + s.t[s.t >= 0.5] - 0.5)
+
+
+@pytest.mark.parametrize('kind', ['none', 'quadratic', 'hunt_crossley'])
+def test_damping_floor_adapts_what_the_learned_observer_adapts(kind):
+    """The damping target's floor: the true process model with c (and the effect's scale) adapted
+    from the truth keeps c within 1 % on an exciting push; without the effect in its model
+    (the LuGre structure on effect data) the same filter leaves c_n."""
+    eff = Unmodelled(kind)
+    s, std = stream('material_6', seed=6, forcing=ONSET_PUSH, t_end=10.5, effect=eff)
+    m = s.material
+    floor = bl.true_structure_ekf(m, s.t, s.measured, s.f_ext, std, effect=eff)
+    after = s.t >= 2.5
+    assert np.max(np.abs(floor['c'][after] / m.c_n - 1)) < 0.01
+    assert np.isnan(floor['effect'][-1]) == (kind == 'none')
+    if kind != 'none':
+        lugre = bl.true_structure_ekf(m, s.t, s.measured, s.f_ext, std)
+        assert np.max(np.abs(lugre['c'][after] / m.c_n - 1)) > 0.05

@@ -107,6 +107,23 @@ def true_c_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = No
     return run_filter(f, t, f_ext, measured, start)
 
 
+def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
+                       channels=('delta', 'v'), start: int = 0, mass: float = 1.0, effect=None,
+                       c_prior_std: float = 0.3) -> dict:
+    """The identifiability floor of the damping estimate: the EKF with the true process model
+    (c_n and the effect) that adapts what the learned observer adapts (c, and the effect's scale
+    when there is one), starting at the truth with the learned observer's prior spread and random
+    walk. Where it leaves c_n, the stream does not tell the damping apart from the effect (e.g. a
+    Hunt-Crossley force lambda delta v on a push of nearly constant delta: c v + lambda delta v),
+    so no observer of these measurements can be held to the damping target there."""
+    from dataclasses import replace
+    pm = truth_process_model(material, effect, mass)
+    pm = replace(pm, c_prior_std=float(c_prior_std), n_params=2 if pm.has_effect else 1)
+    idx = [CHANNELS.index(c) for c in channels]
+    f = ContactEKF(pm, channels, noise_std=np.asarray(noise_std)[idx], noise=noise or ProcessNoise())
+    return run_filter(f, t, f_ext, measured, start)
+
+
 def time_indexed(model, material, t, t_contact: float) -> dict:
     """A time-indexed model (ContactModel.predict(material, t)) on a stream whose contact starts
     at t_contact: its t is the time since onset; F = 0 before it."""

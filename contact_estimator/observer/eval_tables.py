@@ -63,11 +63,12 @@ def world_summary(rows: List[dict]) -> str:
 def case_table(rows: List[dict], checks: List[dict]) -> str:
     from contact_estimator.observer.targets import TARGETS
     methods = [(k, l) for k, l in METHODS if f'{k}_fn' in rows[0]]
+    c_cols = [(k, l) for k, l in (('ekf_lugre_cmax', 'LuGre EKF c err'), ('learned_cmax', 'learned c err'),
+                                  ('ekf_true_adapt_cmax', 'floor c err')) if k in rows[0]]
     head = (['case', 'group', 'raw F_n MAE [N]'] + [f'{l} F_n' for _, l in methods]
-            + [f'{l} F_t' for _, l in methods] + ['LuGre EKF c err', 'learned c err', 'targets missed'])
+            + [f'{l} F_t' for _, l in methods] + [l for _, l in c_cols] + ['targets missed'])
     lines = ['| ' + ' | '.join(head) + ' |', '|' + '---|' * len(head)]
-    cols = [f'{k}_fn' for k, _ in methods] + [f'{k}_ft' for k, _ in methods] + \
-        ['ekf_lugre_cmax', 'learned_cmax']
+    cols = [f'{k}_fn' for k, _ in methods] + [f'{k}_ft' for k, _ in methods] + [k for k, _ in c_cols]
     worst = {c: -math.inf for c in cols}
     for r in rows:
         missed = [t.key for t in TARGETS if t.applies(r) and (t.value(r) or 0) > t.limit]
@@ -93,7 +94,9 @@ def write_markdown(path: Path, summary: dict, header: str) -> None:
     bar = summary.get('classical_bar') or {}
     parts = [header, '## Targets', targets_table(checks),
              'Ratios are MAE / raw MAE on the same samples (raw: k delta_meas, sigma0 z_meas); '
-             '"floor" is the EKF with the true process model (c_n and the data world\'s effect, pinned). '
+             '"floor" is the EKF with the true process model (c_n and the data world\'s effect, pinned); '
+             'the damping target\'s floor is that model adapting what the learned observer adapts '
+             '(c, and the effect\'s scale), started at the truth. '
              'Damping: max |c/c_n - 1| from 2 s after '
              'contact (after the filter start for late starts).',
              '## Median / worst by data world', world_summary(rows)]

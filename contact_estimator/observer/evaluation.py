@@ -4,7 +4,9 @@ come in as plain callables/objects, so this module imports no torch and no train
 Methods on the same noisy streams (z unmeasured in every filter; raw and SG use the measured z,
 as the issue defines them): raw, causal SG, LS c_n fit + simulation, the EKF with the true c_n
 (the floor: with the true process model, the effect included), the classical LuGre EKF (c 30 % off), the learned observer (the EKF with the learned
-process model of the case's data world, prior c_hat(e)), and the time-indexed PINN when given.
+process model of the case's data world, prior c_hat(e)), the time-indexed PINN when given, and
+the damping target's floor (`ekf_true_adapt`: the true process model adapting what the learned
+observer adapts, from the truth: where it leaves c_n the stream cannot identify the damping).
 Per case: F_n and F_t MAE as ratios to raw, the damping error from 2 s after contact, NIS
 consistency; `summarise` checks the issue's targets (PASS/FAIL, worst case, the floor beside).
 """
@@ -54,6 +56,10 @@ def run_methods(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Opt
            'ekf_true_c': bl.true_c_ekf(s.material, s.t, s.measured, s.f_ext, es.noise_std, noise,
                                        ch, c.start, effect=c.effect),
            'ekf_lugre': classical_ekf(es, cfg, noise)}
+    if process_for is not None:     # the damping target's floor (identifiability), beside the learned
+        out['ekf_true_adapt'] = bl.true_structure_ekf(s.material, s.t, s.measured, s.f_ext,
+                                                      es.noise_std, noise, ch, c.start,
+                                                      effect=c.effect, c_prior_std=_settings(cfg)[1])
     if process_for is not None:
         out['learned'] = learned_ekf(es, cfg, noise, process_for)
     if pinn is not None:
@@ -84,7 +90,7 @@ def case_row(es: EvalStream, res: Dict[str, dict], cfg: dict) -> dict:
         row[f'{name}_fn_mae'] = _mae(r['f_n'], fn, sel)
         row[f'{name}_fn'] = row[f'{name}_fn_mae'] / raw_n
         row[f'{name}_ft'] = _mae(r['f_t'], ft, sel) / raw_t
-        if name in ('ekf_lugre', 'learned') and 'c' in r:
+        if name in ('ekf_lugre', 'learned', 'ekf_true_adapt') and 'c' in r:
             err = np.abs(r['c'][i2:] / m.c_n - 1.0)
             row[f'{name}_c2'], row[f'{name}_cmax'] = float(err[0]), float(np.max(err))
             row[f'{name}_sc2'] = float(r['sigma_c'][i2] / r['c'][i2])

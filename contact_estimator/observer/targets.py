@@ -2,9 +2,9 @@
 
 Each target: a per-case value (lower is better), a limit, the cases it applies to; the verdict
 is PASS when every case is within the limit. Where the floor (the EKF with the true process
-model: c_n and the data world's effect) is
-itself above the limit on a failing case, that is said beside: the target is then not reachable
-by any observer with this measurement model.
+model: c_n and the data world's effect; for the damping target the same model adapting what the
+learned observer adapts, from the truth) is itself above the limit on a failing case, that is
+said beside: the target is then not reachable by any observer with this measurement model.
 """
 import math
 from dataclasses import dataclass
@@ -42,7 +42,7 @@ TARGETS = (
     Target('ft_raw', 'F_t MAE <= 0.3x raw sigma0*z_meas, z unmeasured', _get('learned_ft'), 0.3,
            ALL, _get('ekf_true_c_ft')),
     Target('damping', 'damping estimate within 2 % from 2 s after contact, every material',
-           _get('learned_cmax'), 0.02, ALL, None, True),
+           _get('learned_cmax'), 0.02, ALL, _get('ekf_true_adapt_cmax'), True),
     Target('vs_ekf_lugre', 'learned F_n MAE <= 1.1x the classical LuGre EKF, LuGre data',
            _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 1.1, LUGRE),
     Target('vs_ekf_effect', 'learned F_n MAE <= 0.5x the classical LuGre EKF, effect on',
