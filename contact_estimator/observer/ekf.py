@@ -102,6 +102,7 @@ class ContactEKF:
             raise ValueError(f'theta0 needs {self.p} values')
         self.theta0 = th0
         self._force = ForceInterpolator(force_interp)
+        self._state_dependent = model.has_effect     # nonlinear damping or a residual
         self.lam_h_max = float(lam_h_max)
         self.gate2 = None if gate is None else float(gate) ** 2
         self.gate_time = float(gate_time)
@@ -231,6 +232,8 @@ class ContactEKF:
         q1, q2 = (f1 - f0, 0.0) if fm is None else (4.0 * fm - 3.0 * f0 - f1, 2.0 * (f0 + f1 - 2.0 * fm))
         while True:
             d, v, z, T = self._steps(n_sub, dt, rho1, rho2, f0, q1, q2)
+            if not self._state_dependent:      # LuGre: the (delta, v) Jacobian is constant
+                break
             # the step count from the end state too: nonlinear damping stiffens with |v| (a step
             # of F from rest: 2 substeps chosen at v = 0 were unstable at the end's 0.6 m/s)
             _, a, b, _, _ = self.model.accel(d, v, rho1, rho2, f1)
