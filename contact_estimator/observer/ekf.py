@@ -241,7 +241,6 @@ class ContactEKF:
             if n_end <= n_sub or n_sub >= MAX_SUB:
                 break
             n_sub = min(MAX_SUB, max(n_end, 2 * n_sub))
-        self.n_sub = n_sub
         self.x[0], self.x[1], self.x[2] = d, v, z
         dd_d, dd_v, dd_a, dd_b, dv_d, dv_v, dv_a, dv_b, dz_d, dz_v, dz_a, dz_b, dz_z = T
         if self.p == 1:        # one parameter scales g1 + g2: its column is the sum (linearity)
