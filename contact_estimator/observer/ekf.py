@@ -11,7 +11,9 @@ its 1 sigma (delta method), the NIS and the number of channels used.
 Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
 - mean: (delta, v) by RK4 with n_sub substeps from the local eigenvalues of the (delta, v)
   Jacobian (oscillatory: |lambda h| <= lam_h_max = 0.5 for accuracy; overdamped: <= 2, inside
-  RK4's real stability interval [-2.78, 0]; at most MAX_SUB); z by the exact solution of its
+  RK4's real stability interval [-2.78, 0]; at most MAX_SUB), at the step's start and, for a
+  model with an effect (nonlinear damping stiffens with |v|), again at its end state, the step
+  redone with more substeps where the end needs them; z by the exact solution of its
   linear ODE for the substep's RK4 mean velocity (its displacement / h), split at a sign change
   of v on a quadratic velocity profile (stable for any v/v_s). lam_h_max 0.5 is the largest step
   whose open-loop z error stays below 0.1 % of v_s after a 100 N step up and down on every
