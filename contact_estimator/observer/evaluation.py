@@ -60,7 +60,6 @@ def run_methods(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Opt
         out['ekf_true_adapt'] = bl.true_structure_ekf(s.material, s.t, s.measured, s.f_ext,
                                                       es.noise_std, noise, ch, c.start,
                                                       effect=c.effect, c_prior_std=_settings(cfg)[1])
-    if process_for is not None:
         out['learned'] = learned_ekf(es, cfg, noise, process_for)
     if pinn is not None:
         out['pinn'] = bl.time_indexed(pinn, s.material, s.t, c.profile.t_contact)
