@@ -8,6 +8,7 @@ the node's own counts in /diagnostics, and the graph (subscription counts). Ever
 """
 import signal
 
+import pytest
 from node_helpers import Probe, output_of, start, stop, wait_exit
 
 T0, MS = 1_800_000_000_000_000_000, 1_000_000
@@ -22,8 +23,17 @@ def _transition(probe, transition_id):
 
 
 def _state(probe) -> str:
+    """The node's lifecycle state. get_state is idempotent, so a call whose response does not come
+    is sent again (up to 4 x 5 s): right after the node starts, the client can see the service
+    ready before the server has matched the client's response reader, and that first response
+    is lost (seen once in a fresh-clone run: no response in 20 s)."""
     from lifecycle_msgs.srv import GetState
-    return probe.call(GetState, f'{NODE}/get_state', GetState.Request()).current_state.label
+    for attempt in range(4):
+        try:
+            return probe.call(GetState, f'{NODE}/get_state', GetState.Request(), timeout=5.0).current_state.label
+        except pytest.fail.Exception:
+            if attempt == 3:
+                raise
 
 
 def test_lifecycle_configure_activate_deactivate_cleanup_shutdown(ros_env, tmp_path, tiny_model, rclpy_context):
