@@ -102,7 +102,8 @@ def test_trainer_cli_on_a_split_bag(tmp_path):
     assert len(list(bag.glob('*.mcap'))) > 1
     out = tmp_path / 'dyn.pt'
     rc = train_cli.main(['--bag', str(bag), '--method', 'dynamics', '--preset', 'quick',
-                         '--set', 'optimiser.iters=15', '--out', str(out), '--no-progress'])
+                         '--set', 'optimiser.iters=15', '--set', 'prune.refit_iters=10', '--out',
+                         str(out), '--no-progress'])
     assert rc == 0
     model = load_dynamics(out)
     prov = model.checkpoint['provenance']
