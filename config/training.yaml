@@ -130,6 +130,9 @@ schedule:
     history_size: 50
     lr: 1.0
     line_search: strong_wolfe
+    # a round that stops on tolerance_change (a line search stalled at float32 resolution) is
+    # restarted with a fresh curvature history while max_iter is not spent, at most this often
+    restarts: 0
   ude_g:                   # UDE only: state/embedding/scaling frozen, g_theta trained on R2
     epochs: 400
     lr: 1.0e-4

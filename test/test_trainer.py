@@ -11,7 +11,7 @@ import pytest
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.study.metrics import state_nmae, truth_scales
 from contact_estimator.training.config import training_config
-from contact_estimator.training.trainer import train_model
+from contact_estimator.training.trainer import train_model, train_stage1
 
 
 def nmae(model, ds, samples):
@@ -48,6 +48,39 @@ def test_pinn_beats_data_only_on_sparse_data(small):
     assert h['stage2']['weights_trace'] and 'r2' in h['stage2']['components']
     assert 'penalty' not in h['stage2']['components']
     assert data_model.history['stage2']['components'].keys() == {'data', 'contrastive'}
+
+def test_lbfgs_restarts_after_a_stall_and_lowers_the_loss():
+    """An L-BFGS round that stops on tolerance_change (its line search stalled in float32) is
+    restarted with a fresh history while max_iter is not spent (schedule.stage3.restarts).
+
+    Measured (quick preset, dense data of materials 1, 3, 4 over 1 s, seed 0, 1 thread): the first
+    round stalls at 253 of 400 iterations (loss 9.1e-3), the restart goes on to 400 iterations.
+    """
+    from contact_estimator.config import deep_update, load_config
+    from contact_estimator.data.synthetic import synthetic_contact_data
+    from contact_estimator.physics.materials import load_materials
+    mats = [m for m in load_materials() if m.name in ('material_1', 'material_3', 'material_4')]
+    dcfg = deep_update(load_config('dataset'), {'time': {'t_end': 1.0}})
+    ds = build_dataset(synthetic_contact_data(mats, dcfg), 'dense', 0.01, 'interp', seed=0,
+                       dataset_cfg=dcfg)
+
+    def stage3(restarts, s1=None):
+        cfg = training_config('quick', overrides={'schedule': {'stage3': {'max_iter': 400,
+                                                                         'restarts': restarts}}})
+        s1 = s1 or train_stage1(ds, cfg, seed=0, progress=False)
+        return s1, train_model(ds, 'pinn', cfg, seed=0, progress=False, stage1=s1).history['stage3']
+    s1, plain = stage3(0)
+    _, again = stage3(3, s1)
+    print(plain['stop_reason'], plain['rounds'], again['stop_reason'], again['rounds'])
+    assert len(plain['rounds']) == 1 and plain['n_iter'] < 400
+    assert 'tolerance_change' in plain['stop_reason'] and 'restart' not in plain['stop_reason']
+    rounds = again['rounds']
+    assert rounds[0] == plain['rounds'][0]                   # the same first round
+    assert len(rounds) >= 2 and 'restart' in again['stop_reason']
+    assert sum(r['n_iter'] for r in rounds) == again['n_iter'] <= 400
+    assert all(b['loss'] < a['loss'] for a, b in zip(rounds, rounds[1:]))
+    assert again['loss_after'] < plain['loss_after']
+
 
 def test_ude_recovers_damping_of_training_materials(small):
     data, dcfg = small

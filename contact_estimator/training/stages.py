@@ -172,13 +172,18 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     tol_grad = float(st.get('tolerance_grad', 1e-6))
     tol_change = float(st.get('tolerance_change', 1e-9))
     max_eval = int(st.get('max_eval', int(max_iter * 1.25)))
-    opt = torch.optim.LBFGS(params, lr=float(st.get('lr', 1.0)), max_iter=max_iter, max_eval=max_eval,
-                            tolerance_grad=tol_grad, tolerance_change=tol_change,
-                            history_size=int(st.get('history_size', 50)),
-                            line_search_fn=st.get('line_search', 'strong_wolfe'))
+    restarts = int(st.get('restarts', 0) or 0)
+
+    def optimiser(iters, evals_left):
+        return torch.optim.LBFGS(params, lr=float(st.get('lr', 1.0)), max_iter=iters,
+                                 max_eval=evals_left, tolerance_grad=tol_grad,
+                                 tolerance_change=tol_change,
+                                 history_size=int(st.get('history_size', 50)),
+                                 line_search_fn=st.get('line_search', 'strong_wolfe'))
     backup = copy.deepcopy(net.state_dict())
     bar = progress_bar(max_eval, 'stage3 L-BFGS', progress)
     evals = {'n': 0, 'last': math.nan, 'nonfinite': False}
+    opt = None
 
     def closure():
         opt.zero_grad(set_to_none=True)
@@ -200,15 +205,26 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     with torch.no_grad():
         before = float(obj.terms(physics, penalty)['total'])
     evals0 = obj.n_evals
+    n_iter = func_evals = 0
+    rounds = []
     try:
-        opt.step(closure)
+        # a round stops on tolerance_change when a line search stalls at float32 resolution; a
+        # restart (fresh curvature history) goes on while iterations are left (`restarts`)
+        for _ in range(restarts + 1):
+            opt = optimiser(max_iter - n_iter, max_eval - func_evals)
+            start = evals['last'] if rounds else before
+            opt.step(closure)
+            state = opt.state[opt._params[0]]
+            it, fe = int(state.get('n_iter', 0)), int(state.get('func_evals', 0))
+            n_iter, func_evals = n_iter + it, func_evals + fe
+            rounds.append({'n_iter': it, 'loss': evals['last']})
+            if n_iter >= max_iter or func_evals >= max_eval or it <= 1 \
+                    or not evals['last'] < start or evals['nonfinite']:
+                break
     finally:
         bar.close()
     with torch.no_grad():
         after_terms = floats(obj.terms(physics, penalty))
-    state = opt.state[opt._params[0]]
-    n_iter = int(state.get('n_iter', 0))
-    func_evals = int(state.get('func_evals', evals['n']))
     grads = [p.grad.abs().max() for p in params if p.grad is not None]
     grad_max = float(max(grads)) if grads else 0.0
     if not math.isfinite(after_terms['total']) or after_terms['total'] > before:
@@ -222,10 +238,12 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         reason = f'max_eval ({max_eval}) reached'
     else:
         reason = f'loss/step change below tolerance_change {tol_change:g}'
+    if len(rounds) > 1:
+        reason += f' after {len(rounds) - 1} restart(s)'
     hist.update(stop_reason=reason, n_iter=n_iter, func_evals=func_evals, loss_before=before,
                 loss_after=after_terms['total'], final=after_terms, grad_max=grad_max,
                 nonfinite_evals=evals['nonfinite'], seconds=time.perf_counter() - t0,
-                net_evaluations=obj.n_evals - evals0)
+                net_evaluations=obj.n_evals - evals0, rounds=rounds)
     log.info('L-BFGS stopped: %s (%d iterations, %d evaluations, loss %.4g -> %.4g)',
              reason, n_iter, func_evals, before, after_terms['total'])
     return hist
