@@ -146,7 +146,10 @@ def _ours(ds, cfg, collocation, trained):
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     per = {ds.materials[i].name: round(_fn_mae_ours(model, ds, i), 4) for i in trained}
     n = len(ds.train_materials)
+    h3 = model.history['stage3']
     return {'wall_s': round(wall, 2), 'cpu_s': round(cpu, 2), 'trained_materials': n,
+            'stage3': {'n_iter': h3.get('n_iter'), 'stop_reason': h3.get('stop_reason'),
+                       'rounds': len(h3.get('rounds', []))},
             'cpu_per_material_s': round(cpu / n, 3), 'f_n_mae': per}
 
 
@@ -174,10 +177,11 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
 
 
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
-        collocations=('paper', 'dense'), stage3_max_iter=None) -> dict:
+        collocations=('paper', 'dense'), stage3_max_iter=None, preset=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
-    iterations (default: the training config's)."""
+    iterations (default: the training config's); `preset`: our training preset (default: the
+    paper configuration; quick=True: `quick`)."""
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
@@ -186,7 +190,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         over = {'runtime': {'threads': 1}}
         if stage3_max_iter is not None:
             over['schedule'] = {'stage3': {'max_iter': int(stage3_max_iter)}}
-        cfg = training_config('quick' if quick else None, overrides=over)
+        cfg = training_config('quick' if quick else preset, overrides=over)
         if quick:
             mats = [m for m in mats if m.name in ('material_1', 'material_2', 'material_3')]
             dcfg = deep_update(dcfg, {'time': {'t_end': 2.0}})
@@ -195,6 +199,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                               [m.name for m in mats if m.split == 'train'])
         out = {'noise': NOISE, 'seed': SEED, 'threads': 1, 'preset': cfg.get('preset'),
                'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
+               'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
                'baseline_materials': list(names),
                'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
                             'lbfgs_iters': 100 if quick else LBFGS_ITERS,
@@ -223,10 +228,12 @@ def main(argv=None) -> int:
                    choices=['paper', 'dense'], help="our PINN's collocations (default: both)")
     p.add_argument('--stage3-max-iter', type=int, default=None, metavar='N',
                    help="our PINN's L-BFGS iterations (default: config/training.yaml's)")
+    p.add_argument('--preset', default=None, metavar='NAME',
+                   help="our PINN's training preset (default: config/training.yaml)")
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
-                  args.stage3_max_iter), sys.stdout, indent=1)
+                  args.stage3_max_iter, args.preset), sys.stdout, indent=1)
     print()
     return 0
 

@@ -10,7 +10,7 @@ PHYSICS_METHODS = ('pinn', 'pinn_penalty', 'pinn_hard', 'ude')
 HARD_CONE_METHODS = ('pinn_hard',)
 COLLOCATIONS = ('paper', 'dense')
 # 'paper' is config/training.yaml itself; every other preset is the variant config/training.<name>.yaml
-PRESETS = ('paper', 'demo', 'quick')
+PRESETS = ('paper', 'demo', 'quick', 'converged')
 
 
 def training_config(preset: Optional[str] = None, path=None, overrides: Optional[dict] = None) -> dict:

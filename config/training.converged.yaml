@@ -1,0 +1,11 @@
+# Training preset `converged` (`--preset converged`): the paper configuration with L-BFGS run to
+# convergence: up to 5000 iterations, a round that stalls on tolerance_change (its line search at
+# float32 resolution) restarted with a fresh history, at most 10 times.
+# Measured (bench single_material, seed 0, 1 thread, docs/bench/bench_single_material.json): on
+# dense data our one all-materials PINN is then no worse than a single-material DeepXDE-style
+# PINN on every training material; ~1.6x the paper configuration's training time (dense data).
+# Not the default yet: the committed study ran with 1000 iterations and no restart.
+extends: training
+preset: converged
+schedule:
+  stage3: {max_iter: 5000, restarts: 10}
