@@ -161,6 +161,21 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
     return hist
 
 
+def _lbfgs_stop_reason(diverged, grad_max, tol_grad, n_iter, max_iter, func_evals, max_eval,
+                       tol_change, restarts) -> str:
+    if diverged:
+        reason = 'diverged (non-finite or higher loss): pre-L-BFGS weights restored'
+    elif grad_max <= tol_grad:
+        reason = f'gradient tolerance (max |grad| {grad_max:.3g} <= {tol_grad:g})'
+    elif n_iter >= max_iter:
+        reason = f'max_iter ({max_iter}) reached'
+    elif func_evals >= max_eval:
+        reason = f'max_eval ({max_eval}) reached'
+    else:
+        reason = f'loss/step change below tolerance_change {tol_change:g}'
+    return reason + (f' after {restarts} restart(s)' if restarts > 0 else '')
+
+
 def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress: bool) -> dict:
     net = obj.net
     params = trainable(net)
@@ -227,19 +242,11 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         after_terms = floats(obj.terms(physics, penalty))
     grads = [p.grad.abs().max() for p in params if p.grad is not None]
     grad_max = float(max(grads)) if grads else 0.0
-    if not math.isfinite(after_terms['total']) or after_terms['total'] > before:
+    diverged = not math.isfinite(after_terms['total']) or after_terms['total'] > before
+    if diverged:
         net.load_state_dict(backup)
-        reason = 'diverged (non-finite or higher loss): pre-L-BFGS weights restored'
-    elif grad_max <= tol_grad:
-        reason = f'gradient tolerance (max |grad| {grad_max:.3g} <= {tol_grad:g})'
-    elif n_iter >= max_iter:
-        reason = f'max_iter ({max_iter}) reached'
-    elif func_evals >= max_eval:
-        reason = f'max_eval ({max_eval}) reached'
-    else:
-        reason = f'loss/step change below tolerance_change {tol_change:g}'
-    if len(rounds) > 1:
-        reason += f' after {len(rounds) - 1} restart(s)'
+    reason = _lbfgs_stop_reason(diverged, grad_max, tol_grad, n_iter, max_iter, func_evals,
+                                max_eval, tol_change, len(rounds) - 1)
     hist.update(stop_reason=reason, n_iter=n_iter, func_evals=func_evals, loss_before=before,
                 loss_after=after_terms['total'], final=after_terms, grad_max=grad_max,
                 nonfinite_evals=evals['nonfinite'], seconds=time.perf_counter() - t0,
