@@ -227,14 +227,16 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         # restart (fresh curvature history) goes on while iterations are left (`restarts`)
         for _ in range(restarts + 1):
             opt = optimiser(max_iter - n_iter, max_eval - func_evals)
-            start = evals['last'] if rounds else before
+            start = rounds[-1]['loss'] if rounds else before
             opt.step(closure)
             state = opt.state[opt._params[0]]
             it, fe = int(state.get('n_iter', 0)), int(state.get('func_evals', 0))
             n_iter, func_evals = n_iter + it, func_evals + fe
-            rounds.append({'n_iter': it, 'loss': evals['last']})
+            with torch.no_grad():     # at the accepted step (the last evaluation may be a trial)
+                loss = float(obj.terms(physics, penalty)['total'])
+            rounds.append({'n_iter': it, 'loss': loss})
             if n_iter >= max_iter or func_evals >= max_eval or it <= 1 \
-                    or not evals['last'] < start or evals['nonfinite']:
+                    or not loss < start or evals['nonfinite']:
                 break
     finally:
         bar.close()
