@@ -29,6 +29,25 @@ def test_variant_files_extend_the_default():
     assert load_study_config()['grid']['seeds'] == [0, 1, 2]
 
 
+def test_every_shipped_variant_resolves_and_every_training_variant_is_a_preset():
+    """Each config/training.<name>.yaml is the preset <name> (listed in PRESETS, `preset: <name>`),
+    and each study variant resolves with a training preset that exists."""
+    from contact_estimator.config import config_path
+    from contact_estimator.training.config import PRESETS
+    folder = config_path('training').parent
+    names = sorted(p.name.split('.')[1] for p in folder.glob('training.*.yaml'))
+    assert names and set(names) == set(PRESETS) - {'paper'}
+    for name in names:
+        assert training_config(name)['preset'] == name
+    converged = training_config('converged')['schedule']['stage3']
+    assert converged['restarts'] > 0 and training_config()['schedule']['stage3']['restarts'] == 0
+    studies = sorted(folder.glob('study.*.yaml'))
+    assert studies
+    for path in studies:
+        cfg = load_study_config(path)
+        training_config(cfg['training']['preset'], overrides=cfg['training']['overrides'])
+
+
 def test_unknown_keys_are_refused_with_their_name_and_origin(tmp_path):
     with pytest.raises(ConfigKeyError, match=r"'schedule\.stage1\.epochz'"):
         training_config('quick', overrides={'schedule': {'stage1': {'epochz': 3}}})
