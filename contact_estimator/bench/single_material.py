@@ -19,6 +19,11 @@ test-split F_n MAE [N] against the noise-free ground truth (k * |delta - delta_t
 test rows for both), wall and process CPU time per model and per material (ours: time / trained
 materials; the ratio against the baseline is taken on CPU time, robust to a shared machine), and
 whether ours is <= the baseline on every training material (`goal_met`).
+With a reference preset (`--reference-preset paper`), ours is trained a second time with that
+preset on the same data and seed: `time_vs_reference_preset` is our process CPU over the reference
+run's (the issue's allowance: TIME_ALLOWANCE), so the cost of a preset is measured in the same run.
+`summary` gives per density and collocation the materials where ours <= the baseline, the worst
+ratio and the time ratios (`summarise`).
 quick=True: material_2 only, short schedules, a smoke run (not for reporting).
 """
 import time
@@ -41,6 +46,7 @@ LBFGS_ITERS = 500
 RESIDUAL_WEIGHTS = (1.0, 0.25, 0.35)     # the paper's converged lambda_R1, R2, R3 (Section 2.4)
 NOISE = 0.01
 SEED = 0
+TIME_ALLOWANCE = 2.0    # our time may grow by at most this factor over the reference preset
 
 
 class SingleMaterialPINN(torch.nn.Module):
@@ -153,7 +159,8 @@ def _ours(ds, cfg, collocation, trained):
             'cpu_per_material_s': round(cpu / n, 3), 'f_n_mae': per}
 
 
-def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'dense')):
+def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'dense'),
+             ref_cfg=None):
     ds = build_dataset(data, density, NOISE, 'interp', SEED, dataset_cfg=dcfg)
     trained = [i for i, m in enumerate(ds.materials) if m.name in names]
     dt, weight = float(cfg['loss']['physics']['dt']), float(cfg['loss']['physics']['weight'])
@@ -168,20 +175,54 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
     out = {'baseline_single_material': base, 'baseline_cpu_per_material_s': round(cpu_per, 3)}
     every = [i for i, m in enumerate(ds.materials) if m.split == 'train']
     for coll in collocations:
-        ours = _ours(ds, cfg, coll, every)
-        ours['ratio_time_per_material_vs_baseline'] = round(ours['cpu_per_material_s'] / cpu_per, 4)
-        ours['le_baseline'] = {n: ours['f_n_mae'][n] <= base[n]['f_n_mae'] for n in base}
-        ours['goal_met'] = all(ours['le_baseline'].values())
-        out[f'ours_pinn_{coll}'] = ours
+        runs = {'': cfg} if ref_cfg is None else {'': cfg, '_reference': ref_cfg}
+        for suffix, run_cfg in runs.items():
+            ours = _ours(ds, run_cfg, coll, every)
+            ours['preset'] = run_cfg.get('preset')
+            ours['ratio_time_per_material_vs_baseline'] = round(ours['cpu_per_material_s'] / cpu_per,
+                                                                4)
+            ours['le_baseline'] = {n: ours['f_n_mae'][n] <= base[n]['f_n_mae'] for n in base}
+            ours['goal_met'] = all(ours['le_baseline'].values())
+            out[f'ours_pinn_{coll}{suffix}'] = ours
+        if ref_cfg is not None:
+            ours, ref = out[f'ours_pinn_{coll}'], out[f'ours_pinn_{coll}_reference']
+            ours['time_vs_reference_preset'] = round(ours['cpu_s'] / ref['cpu_s'], 3)
+            ours['within_time_allowance'] = ours['time_vs_reference_preset'] <= TIME_ALLOWANCE
     return out
 
 
+def summarise(out: dict) -> dict:
+    """Per density and collocation of a run's output: how many training materials ours is <= the
+    single-material baseline on, the worst ratio (ours / baseline F_n MAE, with its material), the
+    CPU time per material against the baseline and, with a reference preset, against it."""
+    summ = {}
+    for density in ('dense', 'sparse'):
+        for key, ours in (out.get(density) or {}).items():
+            if not key.startswith('ours_pinn_'):
+                continue
+            base = out[density]['baseline_single_material']
+            ratios = {n: round(ours['f_n_mae'][n] / base[n]['f_n_mae'], 3) for n in base}
+            worst = max(ratios, key=ratios.get)
+            rec = {'preset': ours.get('preset'),
+                   'le_baseline': f"{sum(ours['le_baseline'].values())}/{len(base)}",
+                   'worst': {'material': worst, 'ratio': ratios[worst]}, 'ratios': ratios,
+                   'time_per_material_vs_baseline': ours['ratio_time_per_material_vs_baseline'],
+                   'stage3': ours.get('stage3'), 'goal_met': ours['goal_met']}
+            for extra in ('time_vs_reference_preset', 'within_time_allowance'):
+                if extra in ours:
+                    rec[extra] = ours[extra]
+            summ[f"{density}_{key[len('ours_pinn_'):]}"] = rec
+    return summ
+
+
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
-        collocations=('paper', 'dense'), stage3_max_iter=None, preset=None) -> dict:
+        collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
+        reference_preset=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
     iterations (default: the training config's); `preset`: our training preset (default: the
-    paper configuration; quick=True: `quick`)."""
+    paper configuration; quick=True: `quick`); `reference_preset`: a second training of ours
+    with that preset beside each run (e.g. 'paper'), for the time ratio."""
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
@@ -191,6 +232,9 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         if stage3_max_iter is not None:
             over['schedule'] = {'stage3': {'max_iter': int(stage3_max_iter)}}
         cfg = training_config('quick' if quick else preset, overrides=over)
+        ref_cfg = None
+        if reference_preset is not None:
+            ref_cfg = training_config(reference_preset, overrides={'runtime': {'threads': 1}})
         if quick:
             mats = [m for m in mats if m.name in ('material_1', 'material_2', 'material_3')]
             dcfg = deep_update(dcfg, {'time': {'t_end': 2.0}})
@@ -200,6 +244,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         out = {'noise': NOISE, 'seed': SEED, 'threads': 1, 'preset': cfg.get('preset'),
                'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
                'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
+               'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
                'baseline_materials': list(names),
                'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
                             'lbfgs_iters': 100 if quick else LBFGS_ITERS,
@@ -207,9 +252,10 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                             'residual_weights': list(RESIDUAL_WEIGHTS),
                             'collocation': 'every grid stamp'}}
         for density in densities:
-            out[density] = _density(data, dcfg, density, cfg, names, quick, collocations)
+            out[density] = _density(data, dcfg, density, cfg, names, quick, collocations, ref_cfg)
         out['goal_met'] = all(out[d][f'ours_pinn_{c}']['goal_met']
                               for d in densities for c in collocations)
+        out['summary'] = summarise(out)
         return out
     finally:
         torch.set_num_threads(old)
@@ -230,10 +276,15 @@ def main(argv=None) -> int:
                    help="our PINN's L-BFGS iterations (default: config/training.yaml's)")
     p.add_argument('--preset', default=None, metavar='NAME',
                    help="our PINN's training preset (default: config/training.yaml)")
+    p.add_argument('--reference-preset', default=None, metavar='NAME',
+                   help='train ours a second time with this preset (e.g. paper) and report the '
+                        'time ratio against it')
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
+    if args.reference_preset is not None:
+        training_config(args.reference_preset)     # an unknown preset fails before any training
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
-                  args.stage3_max_iter, args.preset), sys.stdout, indent=1)
+                  args.stage3_max_iter, args.preset, args.reference_preset), sys.stdout, indent=1)
     print()
     return 0
 

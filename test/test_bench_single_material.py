@@ -1,0 +1,51 @@
+"""bench single_material: the summary of a run and the reference-preset comparison (a second
+training of ours with another preset on the same data, for the time ratio)."""
+import pytest
+
+from contact_estimator.bench import single_material as sm
+
+
+def _ours(maes, le, cpu, preset='converged'):
+    return {'f_n_mae': maes, 'le_baseline': le, 'cpu_s': cpu, 'preset': preset,
+            'ratio_time_per_material_vs_baseline': 0.5, 'goal_met': all(le.values()),
+            'stage3': {'n_iter': 10, 'stop_reason': 'x', 'rounds': 1}}
+
+
+def test_summarise_counts_the_materials_and_names_the_worst_ratio():
+    base = {'material_1': {'f_n_mae': 0.4}, 'material_2': {'f_n_mae': 2.0}}
+    ours = _ours({'material_1': 0.44, 'material_2': 1.0}, {'material_1': False, 'material_2': True},
+                 30.0)
+    ours.update(time_vs_reference_preset=2.5, within_time_allowance=False)
+    out = {'sparse': {'baseline_single_material': base, 'baseline_cpu_per_material_s': 9.0,
+                      'ours_pinn_dense': ours,
+                      'ours_pinn_dense_reference': _ours({'material_1': 0.8, 'material_2': 1.0},
+                                                         {'material_1': False,
+                                                          'material_2': True}, 12.0, 'paper')}}
+    summ = sm.summarise(out)
+    assert set(summ) == {'sparse_dense', 'sparse_dense_reference'}
+    rec = summ['sparse_dense']
+    assert rec['le_baseline'] == '1/2'
+    assert rec['worst'] == {'material': 'material_1', 'ratio': 1.1}
+    assert rec['ratios']['material_2'] == 0.5
+    assert (rec['time_vs_reference_preset'], rec['within_time_allowance']) == (2.5, False)
+    assert summ['sparse_dense_reference']['preset'] == 'paper'
+    assert 'time_vs_reference_preset' not in summ['sparse_dense_reference']
+
+
+def test_reference_preset_trains_ours_twice_on_the_same_data():
+    """The same preset as reference: the same errors (deterministic training), a time ratio from
+    the two process-CPU times, the allowance flag set from it."""
+    out = sm.run(quick=True, densities=('dense',), collocations=('paper',), reference_preset='quick')
+    assert out['reference_preset'] == 'quick'
+    dense = out['dense']
+    ours, ref = dense['ours_pinn_paper'], dense['ours_pinn_paper_reference']
+    assert ours['f_n_mae'] == ref['f_n_mae']
+    assert ours['time_vs_reference_preset'] == pytest.approx(ours['cpu_s'] / ref['cpu_s'], abs=1e-3)
+    assert ours['within_time_allowance'] == (ours['time_vs_reference_preset'] <= sm.TIME_ALLOWANCE)
+    assert set(out['summary']) == {'dense_paper', 'dense_paper_reference'}
+    assert out['summary']['dense_paper']['le_baseline'].endswith('/1')
+
+
+def test_an_unknown_reference_preset_is_refused_before_any_training(capsys):
+    with pytest.raises(ValueError, match="unknown training preset 'nope'"):
+        sm.main(['--quick', '--reference-preset', 'nope'])
