@@ -35,7 +35,8 @@ def test_summarise_counts_the_materials_and_names_the_worst_ratio():
 def test_reference_preset_trains_ours_twice_on_the_same_data():
     """The same preset as reference: the same errors (deterministic training), a time ratio from
     the two process-CPU times, the allowance flag set from it."""
-    out = sm.run(quick=True, densities=('dense',), collocations=('paper',), reference_preset='quick')
+    out = sm.run(quick=True, densities=('dense',), collocations=('paper',),
+                 reference_preset='quick')
     assert out['reference_preset'] == 'quick'
     dense = out['dense']
     ours, ref = dense['ours_pinn_paper'], dense['ours_pinn_paper_reference']
@@ -49,3 +50,16 @@ def test_reference_preset_trains_ours_twice_on_the_same_data():
 def test_an_unknown_reference_preset_is_refused_before_any_training(capsys):
     with pytest.raises(ValueError, match="unknown training preset 'nope'"):
         sm.main(['--quick', '--reference-preset', 'nope'])
+
+
+def test_summary_over_seeds_takes_medians_and_counts_the_seeds():
+    def run(ours, base):
+        return {'baseline_single_material': {'material_1': {'f_n_mae': base}},
+                'ours_pinn_dense': {'f_n_mae': {'material_1': ours}}}
+    out = {'sparse_seed0': run(0.41, 0.39), 'sparse_seed1': run(0.30, 0.50),
+           'sparse_seed2': run(0.35, 0.40)}
+    summ = sm.summarise_seeds(out, ('sparse',), (0, 1, 2))['sparse_dense']
+    m1 = summ['materials']['material_1']
+    assert (m1['ours_median'], m1['baseline_median'], m1['le_on_seeds']) == (0.35, 0.40, '2/3')
+    assert m1['ratio_of_medians'] == 0.875
+    assert summ['le_baseline_median'] == '1/1' and summ['seeds'] == [0, 1, 2]

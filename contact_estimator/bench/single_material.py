@@ -12,7 +12,8 @@ The baseline, one model per training material (DeepXDE's usual recipe for one OD
            normalised like ours (R1, R3 / v scale, R2 / (k * delta scale)), weighted like ours:
            loss.physics.weight (100) x the paper's converged residual weights RESIDUAL_WEIGHTS
   schedule full-batch Adam (ADAM_LR, ADAM_STEPS), then L-BFGS with a strong-Wolfe line search
-           (LBFGS_ITERS); one torch thread, seed 0
+           (LBFGS_ITERS); one torch thread, seed 0 (`--seeds` for several: each its own noise
+           draw, split and initialisation, with a summary over them)
 Ours: train_model on all ten materials (seven trained), the default schedule, PINN with the paper
 and the dense collocation, one torch thread. Reported per density and per training material:
 test-split F_n MAE [N] against the noise-free ground truth (k * |delta - delta_true| on the same
@@ -106,10 +107,10 @@ def _loss(net, pb: _Problem, weight: float):
 
 
 def train_single(ds, index: int, arch: dict, adam_steps: int, lbfgs_iters: int, dt: float,
-                 weight: float):
+                 weight: float, seed: int = SEED):
     """The baseline for material `index` of ds: (net, wall seconds, CPU seconds)."""
     t0, c0 = time.perf_counter(), time.process_time()
-    torch.manual_seed(SEED)
+    torch.manual_seed(seed)
     pb = _Problem(ds, index, dt)
     net = SingleMaterialPINN(arch, pb.amp, pb.mat.v_s)
     opt = torch.optim.Adam(net.parameters(), lr=ADAM_LR)
@@ -146,9 +147,9 @@ def _fn_mae_ours(model, ds, index):
     return float(np.mean(np.abs(pred.f_n.astype(np.float64) - ds.materials[index].k * truth[:, 0])))
 
 
-def _ours(ds, cfg, collocation, trained):
+def _ours(ds, cfg, collocation, trained, seed=SEED):
     t0, c0 = time.perf_counter(), time.process_time()
-    model = train_model(ds, 'pinn', cfg, seed=SEED, collocation=collocation, progress=False)
+    model = train_model(ds, 'pinn', cfg, seed=seed, collocation=collocation, progress=False)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     per = {ds.materials[i].name: round(_fn_mae_ours(model, ds, i), 4) for i in trained}
     n = len(ds.train_materials)
@@ -160,14 +161,14 @@ def _ours(ds, cfg, collocation, trained):
 
 
 def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'dense'),
-             ref_cfg=None):
-    ds = build_dataset(data, density, NOISE, 'interp', SEED, dataset_cfg=dcfg)
+             ref_cfg=None, seed=SEED):
+    ds = build_dataset(data, density, NOISE, 'interp', seed, dataset_cfg=dcfg)
     trained = [i for i, m in enumerate(ds.materials) if m.name in names]
     dt, weight = float(cfg['loss']['physics']['dt']), float(cfg['loss']['physics']['weight'])
     steps, iters = (1500, 100) if quick else (ADAM_STEPS, LBFGS_ITERS)
     base = {}
     for i in trained:
-        net, wall, cpu = train_single(ds, i, cfg['architecture'], steps, iters, dt, weight)
+        net, wall, cpu = train_single(ds, i, cfg['architecture'], steps, iters, dt, weight, seed)
         base[ds.materials[i].name] = {'f_n_mae': round(_fn_mae_single(net, ds, i), 4),
                                       'wall_s': round(wall, 2), 'cpu_s': round(cpu, 2),
                                       'n_observations': int(np.sum(ds.train.material_index == i))}
@@ -177,10 +178,10 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
     for coll in collocations:
         runs = {'': cfg} if ref_cfg is None else {'': cfg, '_reference': ref_cfg}
         for suffix, run_cfg in runs.items():
-            ours = _ours(ds, run_cfg, coll, every)
+            ours = _ours(ds, run_cfg, coll, every, seed)
             ours['preset'] = run_cfg.get('preset')
-            ours['ratio_time_per_material_vs_baseline'] = round(ours['cpu_per_material_s'] / cpu_per,
-                                                                4)
+            ratio = ours['cpu_per_material_s'] / cpu_per
+            ours['ratio_time_per_material_vs_baseline'] = round(ratio, 4)
             ours['le_baseline'] = {n: ours['f_n_mae'][n] <= base[n]['f_n_mae'] for n in base}
             ours['goal_met'] = all(ours['le_baseline'].values())
             out[f'ours_pinn_{coll}{suffix}'] = ours
@@ -192,15 +193,18 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
 
 
 def summarise(out: dict) -> dict:
-    """Per density and collocation of a run's output: how many training materials ours is <= the
-    single-material baseline on, the worst ratio (ours / baseline F_n MAE, with its material), the
-    CPU time per material against the baseline and, with a reference preset, against it."""
+    """Per density (and seed) and collocation of a run's output: how many training materials ours
+    is <= the single-material baseline on, the worst ratio (ours / baseline F_n MAE, with its
+    material), the CPU time per material against the baseline and, with a reference preset,
+    against it."""
     summ = {}
-    for density in ('dense', 'sparse'):
-        for key, ours in (out.get(density) or {}).items():
+    for name, runs in out.items():
+        if not (isinstance(runs, dict) and 'baseline_single_material' in runs):
+            continue
+        base = runs['baseline_single_material']
+        for key, ours in runs.items():
             if not key.startswith('ours_pinn_'):
                 continue
-            base = out[density]['baseline_single_material']
             ratios = {n: round(ours['f_n_mae'][n] / base[n]['f_n_mae'], 3) for n in base}
             worst = max(ratios, key=ratios.get)
             rec = {'preset': ours.get('preset'),
@@ -211,18 +215,48 @@ def summarise(out: dict) -> dict:
             for extra in ('time_vs_reference_preset', 'within_time_allowance'):
                 if extra in ours:
                     rec[extra] = ours[extra]
-            summ[f"{density}_{key[len('ours_pinn_'):]}"] = rec
+            summ[f"{name}_{key[len('ours_pinn_'):]}"] = rec
+    return summ
+
+
+def summarise_seeds(out: dict, densities, seeds) -> dict:
+    """Over the seeds (each its own noise draw, split and initialisation for both models): per
+    density, collocation and material the F_n MAE of ours and of the baseline per seed, their
+    medians, and on how many seeds ours <= the baseline; `le_baseline_median`: the materials where
+    ours' median <= the baseline's."""
+    summ = {}
+    for density in densities:
+        runs = [out[f'{density}_seed{s}'] for s in seeds]
+        base_names = list(runs[0]['baseline_single_material'])
+        for key in (k for k in runs[0] if k.startswith('ours_pinn_')):
+            per = {}
+            for n in base_names:
+                ours = [r[key]['f_n_mae'][n] for r in runs]
+                base = [r['baseline_single_material'][n]['f_n_mae'] for r in runs]
+                per[n] = {'ours': ours, 'baseline': base,
+                          'ours_median': round(float(np.median(ours)), 4),
+                          'baseline_median': round(float(np.median(base)), 4),
+                          'le_on_seeds': f'{sum(o <= b for o, b in zip(ours, base))}/{len(seeds)}'}
+                ratio = per[n]['ours_median'] / per[n]['baseline_median']
+                per[n]['ratio_of_medians'] = round(ratio, 3)
+            n_le = sum(v['ours_median'] <= v['baseline_median'] for v in per.values())
+            summ[f"{density}_{key[len('ours_pinn_'):]}"] = {
+                'seeds': list(seeds), 'le_baseline_median': f'{n_le}/{len(per)}',
+                'worst_ratio_of_medians': max(v['ratio_of_medians'] for v in per.values()),
+                'materials': per}
     return summ
 
 
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
-        reference_preset=None) -> dict:
+        reference_preset=None, seeds=(SEED,)) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
     iterations (default: the training config's); `preset`: our training preset (default: the
     paper configuration; quick=True: `quick`); `reference_preset`: a second training of ours
-    with that preset beside each run (e.g. 'paper'), for the time ratio."""
+    with that preset beside each run (e.g. 'paper'), for the time ratio; `seeds`: one seed
+    (default 0): results under the density's name; several: under `<density>_seed<s>`, with
+    `summary_over_seeds` (summarise_seeds)."""
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
@@ -241,7 +275,9 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         data = synthetic_contact_data(mats, dcfg)
         names = materials or (['material_2'] if quick else
                               [m.name for m in mats if m.split == 'train'])
-        out = {'noise': NOISE, 'seed': SEED, 'threads': 1, 'preset': cfg.get('preset'),
+        seeds = tuple(int(x) for x in seeds)
+        out = {'noise': NOISE, 'seed': seeds[0] if len(seeds) == 1 else list(seeds),
+               'threads': 1, 'preset': cfg.get('preset'),
                'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
                'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
                'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
@@ -251,11 +287,18 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                             'physics_weight': float(cfg['loss']['physics']['weight']),
                             'residual_weights': list(RESIDUAL_WEIGHTS),
                             'collocation': 'every grid stamp'}}
-        for density in densities:
-            out[density] = _density(data, dcfg, density, cfg, names, quick, collocations, ref_cfg)
-        out['goal_met'] = all(out[d][f'ours_pinn_{c}']['goal_met']
-                              for d in densities for c in collocations)
+        keys = []
+        for seed in seeds:
+            for density in densities:
+                key = density if len(seeds) == 1 else f'{density}_seed{seed}'
+                out[key] = _density(data, dcfg, density, cfg, names, quick, collocations, ref_cfg,
+                                    seed)
+                keys.append(key)
+        out['goal_met'] = all(out[k][f'ours_pinn_{c}']['goal_met']
+                              for k in keys for c in collocations)
         out['summary'] = summarise(out)
+        if len(seeds) > 1:
+            out['summary_over_seeds'] = summarise_seeds(out, densities, seeds)
         return out
     finally:
         torch.set_num_threads(old)
@@ -279,12 +322,16 @@ def main(argv=None) -> int:
     p.add_argument('--reference-preset', default=None, metavar='NAME',
                    help='train ours a second time with this preset (e.g. paper) and report the '
                         'time ratio against it')
+    p.add_argument('--seeds', nargs='+', type=int, default=[SEED], metavar='S',
+                   help='seeds (noise draw, split and initialisation of both models; default 0); '
+                        'several: a summary over them')
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
     if args.reference_preset is not None:
         training_config(args.reference_preset)     # an unknown preset fails before any training
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
-                  args.stage3_max_iter, args.preset, args.reference_preset), sys.stdout, indent=1)
+                  args.stage3_max_iter, args.preset, args.reference_preset, tuple(args.seeds)),
+              sys.stdout, indent=1)
     print()
     return 0
 
