@@ -3,7 +3,7 @@ import math
 import platform
 import subprocess
 from pathlib import Path
-from typing import List
+from typing import Dict, List, Optional
 
 import numpy as np
 
@@ -66,31 +66,118 @@ NUMERIC_CODE = ('contact_estimator.config', 'contact_estimator.physics', 'contac
                 'contact_estimator.study.evaluate', 'contact_estimator.study.metrics')
 
 
-def numeric_sources() -> List[Path]:
-    """The source files of NUMERIC_CODE, found from the imported packages (not a hand list, and
-    not what happens to be in sys.modules: the same on the head and on every worker)."""
-    import importlib
+# The code of each kind of cell, a subset of NUMERIC_CODE: a trained cell runs no observer and no
+# classical estimator (test_study_cell_code runs one in a fresh process and checks what it
+# imports), so a change there leaves the trained cells of a study valid; a classical cell is cheap
+# and takes all of it.
+_NOT_TRAINED = ('contact_estimator.observer', 'contact_estimator.study.classical')
+CELL_CODE = {'trained': tuple(m for m in NUMERIC_CODE if m not in _NOT_TRAINED),
+             'classical': NUMERIC_CODE}
+
+
+def cell_code_kind(cell: dict) -> str:
+    return 'classical' if cell.get('kind') == 'classical' else 'trained'
+
+
+def numeric_sources(modules=NUMERIC_CODE) -> List[Path]:
+    """The source files of `modules` (default NUMERIC_CODE), found by the import system without
+    importing them (not a hand list, and not what happens to be in sys.modules: the same on the
+    head and on every worker)."""
+    import importlib.util
     files = []
-    for name in NUMERIC_CODE:
-        module = importlib.import_module(name)
-        if hasattr(module, '__path__'):
-            for folder in module.__path__:
+    for name in modules:
+        spec = importlib.util.find_spec(name)
+        if spec.submodule_search_locations is not None:
+            for folder in spec.submodule_search_locations:
                 files += sorted(Path(folder).rglob('*.py'))
         else:
-            files.append(Path(module.__file__))
+            files.append(Path(spec.origin))
     return files
 
 
-def code_hash() -> str:
+def _package_root() -> Path:
+    return Path(__file__).resolve().parent.parent
+
+
+def _digest(items) -> str:
+    import hashlib
+    h = hashlib.sha256()
+    for rel, data in items:
+        h.update(rel.encode())
+        h.update(data)
+    return h.hexdigest()[:12]
+
+
+def code_hash(modules=NUMERIC_CODE) -> str:
     """Short hash of the numeric code (relative path and bytes of every file of numeric_sources),
     recorded per cell."""
-    import hashlib
-    root = Path(__file__).resolve().parent.parent
-    h = hashlib.sha256()
-    for path in numeric_sources():
-        h.update(path.resolve().relative_to(root).as_posix().encode())
-        h.update(path.read_bytes())
-    return h.hexdigest()[:12]
+    root = _package_root()
+    return _digest((path.resolve().relative_to(root).as_posix(), path.read_bytes())
+                   for path in numeric_sources(modules))
+
+
+_CELL_CODE_HASHES: Dict[str, str] = {}
+
+
+def cell_code_hash(cell: dict) -> str:
+    """The hash of the code that decides this cell's numbers (CELL_CODE of its kind)."""
+    kind = cell_code_kind(cell)
+    if kind not in _CELL_CODE_HASHES:
+        _CELL_CODE_HASHES[kind] = code_hash(CELL_CODE[kind])
+    return _CELL_CODE_HASHES[kind]
+
+
+def _module_paths(name: str):
+    """(relative path, is a package) of a module of NUMERIC_CODE, from its dotted name."""
+    rel = name.split('.', 1)[1].replace('.', '/')
+    return (rel, True) if (_package_root() / rel).is_dir() else (rel + '.py', False)
+
+
+_AT_COMMIT: Dict[tuple, Optional[str]] = {}
+
+
+def code_hash_at(commit: str, modules=NUMERIC_CODE) -> Optional[str]:
+    """code_hash(modules) of the package at git `commit`: the same files in the same order, read
+    with `git show`; None without git, a checkout of the package or that commit."""
+    import subprocess
+    key = (commit, tuple(modules))
+    if key in _AT_COMMIT:
+        return _AT_COMMIT[key]
+
+    def git(*args, text=True):
+        return subprocess.run(['git', '-C', str(_package_root()), *args], capture_output=True,
+                              text=text, timeout=30, check=True).stdout
+    try:
+        prefix = git('rev-parse', '--show-prefix').strip()        # e.g. 'contact_estimator/'
+        items = []
+        for name in modules:
+            rel, package = _module_paths(name)
+            if package:
+                listed = git('ls-tree', '-r', '--full-tree', '--name-only', commit, '--',
+                             prefix + rel).split()
+                files = sorted(Path(f[len(prefix):]) for f in listed if f.endswith('.py'))
+            else:
+                files = [Path(rel)]
+            for f in files:
+                items.append((f.as_posix(), git('show', f'{commit}:{prefix}{f.as_posix()}',
+                                                text=False)))
+        out = _digest(items)
+    except (OSError, ValueError, subprocess.SubprocessError):
+        out = None
+    _AT_COMMIT[key] = out
+    return out
+
+
+def recorded_cell_code_hash(info: dict) -> Optional[str]:
+    """The cell_code_hash a finished cell of results.json was computed with: recorded, or (a cell
+    recorded before the per-kind hash) that of its git commit, if the commit's numeric code is
+    the code the cell recorded (its code_hash; not a tree changed since the commit); else None."""
+    if info.get('cell_code_hash'):
+        return info['cell_code_hash']
+    commit, full = info.get('git_commit'), info.get('code_hash')
+    if not commit or not full or code_hash_at(commit) != full:
+        return None
+    return code_hash_at(commit, CELL_CODE[cell_code_kind(info.get('cell') or {})])
 
 
 def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> dict:

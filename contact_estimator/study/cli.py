@@ -49,6 +49,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--no-share-stage1', action='store_true',
                    help='every cell trains its own stage 1 (default: once per density, noise, '
                         'scope and seed, shared by its cells; the numbers are the same)')
+    p.add_argument('--keep-stale', action='store_true',
+                   help='on a resume, keep finished cells computed with other code for their kind '
+                        '(default: they run again; the report lists the code of every cell)')
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     return p
 
@@ -95,10 +98,16 @@ def list_cells(cfg: dict, out_dir: Path) -> int:
     same = existing.get('config_hash') == study_hash(cfg)[0]
     done = {k for k, v in (existing.get('cells') or {}).items()
             if same and v.get('status') == 'ok'}
+    from contact_estimator.study.runner import stale_cells
+    stale = set(stale_cells(existing)) & done if same else set()
     cells = expand_cells(cfg)
     for c in cells:
-        print(f"{c['id']}{'  (done)' if c['id'] in done else ''}")
-    print(f'{len(cells)} cells, {len(done & {c["id"] for c in cells})} done in {out_dir}')
+        mark = '  (done, stale: other code)' if c['id'] in stale else (
+            '  (done)' if c['id'] in done else '')
+        print(f"{c['id']}{mark}")
+    ids = {c['id'] for c in cells}
+    print(f'{len(cells)} cells, {len(done & ids)} done in {out_dir}'
+          + (f' ({len(stale & ids)} stale)' if stale & ids else ''))
     return 0
 
 
@@ -123,7 +132,8 @@ def _main(args) -> int:
         if args.report_only:
             return report_only(out_dir, args.label, not args.no_figures)
         summary = run_study(cfg, out_dir, workers=args.workers, progress=not args.no_progress,
-                            figures=not args.no_figures, address=args.address, device=args.device, gpu_share=args.gpu_share)
+                            figures=not args.no_figures, address=args.address, device=args.device,
+                            gpu_share=args.gpu_share, keep_stale=args.keep_stale)
     except (ValueError, FileNotFoundError, KeyError, ConnectionError) as exc:
         print(f'study: error: {exc}', file=sys.stderr)
         return 2

@@ -9,6 +9,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+from contact_estimator.study.cells import cell_code_hash
 from contact_estimator.study.format import LEARNED
 from contact_estimator.study.metrics import mean_std
 
@@ -98,6 +99,8 @@ class CellStore:
         entry = {'status': 'ok', 'wall_s': round(outcome.wall_s, 3),
                  'finished': time.strftime('%Y-%m-%dT%H:%M:%S'), 'git_commit': self.commit,
                  'code_hash': outcome.where.get('code_hash'),
+                 # the code of its kind (head side: the worker's code_hash equals the head's)
+                 'cell_code_hash': cell_code_hash(outcome.cell),
                  'cell': {k: v for k, v in outcome.cell.items() if k != 'id'}, **outcome.info,
                  'worker': self._worker(outcome)}
         if outcome.checkpoint is not None:

@@ -25,13 +25,14 @@ study extended by seeds or conditions reuses the cells it already has.
 import os
 import sys
 import time
+from collections import Counter
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Dict, List, Optional
 
 from contact_estimator.study.cell_task import (CellOutcome, CellPayload, derivable, train_kwargs,
                                                worker_identity)
-from contact_estimator.study.cells import expand_cells, study_hash, versions
+from contact_estimator.study.cells import cell_code_kind, expand_cells, study_hash, versions
 from contact_estimator.study.executor import make_executor
 from contact_estimator.study.results import SCHEMA, CellStore, load_results, write_results
 
@@ -99,7 +100,25 @@ def open_results(path: Path, chash: str, log) -> dict:
     return results
 
 
-def plan_study(cfg: dict, out_dir, log=print) -> StudyPlan:
+def stale_cells(results: dict) -> Dict[str, str]:
+    """{id: why} of the finished cells of `results` whose code (cells.CELL_CODE of their kind)
+    is not this package's: changed since they ran, or not known."""
+    from contact_estimator.study.cells import cell_code_hash, recorded_cell_code_hash
+    out = {}
+    for cid, info in (results.get('cells') or {}).items():
+        if info.get('status') != 'ok':
+            continue
+        then, now = recorded_cell_code_hash(info), cell_code_hash(info.get('cell') or {})
+        if then != now:
+            out[cid] = (f'its code {then} is not {now}' if then else
+                        f'its code is not known (commit {info.get("git_commit")}, code hash '
+                        f'{info.get("code_hash")})')
+    return out
+
+
+def plan_study(cfg: dict, out_dir, log=print, keep_stale: bool = False) -> StudyPlan:
+    """The cells to run: those of the grid not finished in out_dir/results.json, and (unless
+    keep_stale) the finished ones computed with other code for their kind (stale_cells)."""
     out_dir = Path(out_dir)
     (out_dir / 'cells').mkdir(parents=True, exist_ok=True)
     chash, training_cfg, dataset_cfg, materials = study_hash(cfg)
@@ -109,6 +128,18 @@ def plan_study(cfg: dict, out_dir, log=print) -> StudyPlan:
                                    materials=[m.to_dict() for m in materials]),
                     'versions': versions(), 'grid_cells': [c['id'] for c in cells]})
     done = {cid for cid, info in results['cells'].items() if info.get('status') == 'ok'}
+    stale = stale_cells(results)
+    if stale:
+        kinds = Counter(cell_code_kind(results['cells'][cid]['cell']) for cid in stale)
+        what = ', '.join(f'{n} {kind}' for kind, n in sorted(kinds.items()))
+        example = next(iter(stale.items()))
+        if keep_stale:
+            log(f'study: keeping {len(stale)} finished cells computed with other code ({what}; '
+                f'e.g. {example[0]}: {example[1]}); the report lists their code')
+        else:
+            log(f'study: {len(stale)} finished cells were computed with other code ({what}; e.g. '
+                f'{example[0]}: {example[1]}): they run again (--keep-stale keeps them)')
+            done -= set(stale)
     from contact_estimator.data.synthetic import synthetic_contact_data
     data = synthetic_contact_data(materials, dataset_cfg, noise_sigma=0.0)
     results['truth'] = truth_summary(data)
@@ -203,16 +234,18 @@ def check_device(device: str, address: Optional[str]) -> None:
 def run_study(cfg: dict, out_dir, workers: Optional[int] = None, progress: bool = True,
               make_report: bool = True, figures: bool = True, log=print,
               address: Optional[str] = None, device: str = 'cpu',
-              gpu_share: Optional[float] = None, executor=None) -> StudySummary:
+              gpu_share: Optional[float] = None, executor=None,
+              keep_stale: bool = False) -> StudySummary:
     """Run (or resume) the study of `cfg` into `out_dir`: on an embedded Ray instance of
-    `workers` CPUs, on the Ray cluster at `address`, or on `executor` (see study.executor)."""
+    `workers` CPUs, on the Ray cluster at `address`, or on `executor` (see study.executor).
+    A resume runs again the finished cells whose code changed since (keep_stale: keeps them)."""
     check_device(device, address)  # an unusable device is refused before anything starts
     workers = int(workers if workers is not None else cfg.get('workers', 2))
     share = float(gpu_share if gpu_share is not None else cfg.get('gpu_share', 0.5))
     runner = executor or make_executor(workers, address, device, share,
                                        share_stage1=bool(cfg.get('share_stage1', True)),
                                        derive_hard_cone=bool(cfg.get('derive_hard_cone', True)))
-    plan = plan_study(cfg, out_dir, log)
+    plan = plan_study(cfg, out_dir, log, keep_stale)
     store = CellStore(plan.out_dir, plan.results, plan.config_hash, worker_identity(), log)
     write_results(plan.path, plan.results)
     t0 = time.perf_counter()
