@@ -1,6 +1,6 @@
 """observer.ekf: the EKF converges on LuGre streams, its transition matrix is the exact Jacobian
 of its discrete map, any dt works, channels and R are configurable, the outputs are consistent,
-and the UKF comparison (the EKF's known abrupt-start failure)."""
+and the UKF comparison on an abrupt start."""
 import math
 from dataclasses import replace
 
@@ -171,9 +171,12 @@ def test_two_parameters_identify_linear_and_quadratic_damping():
     assert ratios(s, out)[0] < 0.15
 
 
-def test_abrupt_start_ekf_failure_and_ukf():
-    """Known limitation: the paper push starts with a 150 N step at t = 0; with c 30 % high the
-    EKF's first linearisations on the stiff material_5 lock c onto a wrong value, the UKF not."""
+def test_abrupt_start_ekf_and_ukf():
+    """The paper push starts with a 150 N step at t = 0; on the stiff material_5 with c 30 % high
+    (k 15000, c 260: overdamped, near critical) both filters identify c within 2 % (EKF 0.6 %).
+    This was the EKF's known failure (c 8 % off, F_n 0.41x raw) until overdamped substeps were
+    held to the accuracy bound (ContactEKF._n_sub): its open-loop prediction was biased, not its
+    linearisation."""
     s, std = stream('material_5')
     m = s.material
     e, _ = _run(s, std, ProcessModel.lugre(m, 1.3 * m.c_n))
@@ -182,7 +185,8 @@ def test_abrupt_start_ekf_failure_and_ukf():
     i2 = np.searchsorted(s.t, 2.0)
     assert np.max(np.abs(u['c'][i2:] / m.c_n - 1)) <= 0.02
     assert ratios(s, u)[0] <= 0.15
-    assert np.max(np.abs(e['c'][i2:] / m.c_n - 1)) > 0.02      # documents the EKF failure
+    assert np.max(np.abs(e['c'][i2:] / m.c_n - 1)) <= 0.02
+    assert ratios(s, e)[0] <= 0.15
 
 
 def test_process_noise_tied_to_the_measurement_noise():
@@ -259,3 +263,30 @@ def test_force_interpolation_exact_on_grid_corners_and_smooth_at_inflections():
     e = errors(onset)
     mid_rise = slice(53, 70)                  # past the start's kink, around the inflection
     assert e[mid_rise].max() < 0.01           # the cubic: ~0.007 N; linear there: 0.06 N
+
+
+@pytest.mark.parametrize('c_n', [250.0, 400.0, 2000.0])
+def test_open_loop_prediction_matches_the_closed_form_when_overdamped(c_n):
+    """predict() alone (no correction) against the closed-form response of the linear oscillator
+    (oracles.linear_response) under a multi-sine push, 100 Hz, k 15000: near critical damping
+    (c 250: eigenvalues -100 and -150 /s), overdamped (400) and strongly overdamped (2000). With
+    overdamped steps held only to RK4's stability (|lambda h| <= 2) the velocity was off by up
+    to 28 % of its amplitude near critical damping and 8 % at c 400 (now 0.14 % and 0.008 %)."""
+    from oracles import linear_response
+    from contact_estimator.physics.materials import Material
+    m = Material('overdamped', 15000.0, c_n, 700.0, 0.8, 0.002, 'zero_shot')
+    terms = ((40.0, 1.5, 0.3), (25.0, 3.0, 1.1))
+    t = np.arange(0.0, 2.0 + 1e-9, 0.01)
+    d, v, _ = linear_response(t, m.k, c_n, 1.0, 100.0, terms)
+    force = 100.0 + sum(a * np.sin(2 * np.pi * f * t + p) for a, f, p in terms)
+    f = ContactEKF(ProcessModel.lugre(m, c_n, c_prior_std=1e-9), ('delta', 'v'),
+                   noise_std=np.array([1e-6, 1e-4]), noise=ProcessNoise(rw_theta=0.0))
+    f.reset([0.0, 0.0])
+    f.x[0] = f.x[1] = 0.0
+    err = []
+    for i in range(1, len(t)):
+        f.predict(t[i] - t[i - 1], force[i - 1], force[i],
+                  fm=100.0 + sum(a * np.sin(2 * np.pi * fr * (t[i] - 0.005) + p)
+                                 for a, fr, p in terms))
+        err.append(abs(f.x[1] - v[i]))
+    assert max(err) < 2e-3 * np.max(np.abs(v))

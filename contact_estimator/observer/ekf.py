@@ -10,8 +10,8 @@ its 1 sigma (delta method), the NIS and the number of channels used.
 
 Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
 - mean: (delta, v) by RK4 with n_sub substeps from the local eigenvalues of the (delta, v)
-  Jacobian (oscillatory: |lambda h| <= lam_h_max = 0.5 for accuracy; overdamped: <= 2, inside
-  RK4's real stability interval [-2.78, 0]; at most MAX_SUB), at the step's start and, for a
+  Jacobian (|lambda h| <= lam_h_max = 0.5 for accuracy, lambda the fastest eigenvalue, oscillatory
+  or overdamped; at most MAX_SUB), at the step's start and, for a
   model with an effect (nonlinear damping stiffens with |v|), again at its end state, the step
   redone with more substeps where the end needs them; z by the exact solution of its
   linear ODE for the substep's RK4 mean velocity (its displacement / h), split at a sign change
@@ -146,7 +146,13 @@ class ContactEKF:
 
     def _n_sub(self, dt: float, a: float, b: float) -> int:
         disc = 0.25 * b * b + a
-        ns = dt * math.sqrt(-a) / self.lam_h_max if disc < 0 else dt * (0.5 * abs(b) + math.sqrt(disc)) / 2.0
+        # |lambda h| <= lam_h_max for the fastest mode in both regimes (as ukf.propagate_array).
+        # Overdamped modes were held only to RK4's stability (<= 2) before: near critical damping
+        # (a Hunt-Crossley or quadratic term on a stiff material) both modes carry the forced
+        # response, and RK4 at |lambda h| 1.2-1.9 biased the predicted v by 1/4 of its noise std
+        # every step, which the adapted damping absorbed (c 1.7 % off on noise-free data)
+        lam = math.sqrt(-a) if disc < 0 else 0.5 * abs(b) + math.sqrt(disc)
+        ns = dt * lam / self.lam_h_max
         return MAX_SUB if ns >= MAX_SUB else max(1, int(math.ceil(ns)))
 
     def _substep(self, h, d, v, z, rho1, rho2, fa, fm, fb, T):

@@ -160,7 +160,8 @@ class ProcessNoise:
     0.026 / 0.029 / 0.045 of raw, worst F_t 0.264 / 0.264 / 0.260 / 0.260 / 0.282, damping error
     from 2 s median 0.27 / 0.27 / 0.26 / 0.50 / 1.26 % (worst 0.72 % up to 0.003, 2.0 % at 0.01),
     NIS per channel 0.99: 0.001 (the prototype's 0.003 was chosen on the abrupt-start paper push,
-    whose worst case is the EKF's start-at-a-step failure that no Q setting fixes)."""
+    whose worst case was the EKF's start-at-a-step failure that no Q setting fixed: a biased
+    overdamped RK4 step, since fixed in ContactEKF._n_sub)."""
     kappa_f: float = 0.01
     kappa_z: float = 0.05
     rw_theta: float = 0.001

@@ -3,9 +3,11 @@ observer.ekf.ContactEKF (numpy), for the EKF-vs-UKF choice (bench/observer.py, R
 
 2n+1 sigma points (alpha = 1, beta = 2, kappa = 0), the EKF's mean discretisation vectorised over
 them (`propagate_array`), the exact linear update (H selects channels). Measured (prototype,
-paper push, 14 materials): equally accurate on smooth onsets, more robust when the filter starts
-exactly at a large force step with c 30 % high, but 7-10x slower per update in numpy (250-510 us
-vs 21-33 us), over the 50 us budget; so the EKF is the observer and this is the comparison.
+paper push, 14 materials): equally accurate on smooth onsets, and more robust when the filter
+started exactly at a large force step with c 30 % high until the EKF's overdamped substeps were
+held to the same accuracy bound as here (ContactEKF._n_sub; now both identify c there), but
+7-10x slower per update in numpy (250-510 us vs 21-33 us), over the 50 us budget; so the EKF is
+the observer and this is the comparison.
 It has no adaptive R, gate or divergence guard.
 """
 import math
