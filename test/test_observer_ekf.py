@@ -290,3 +290,48 @@ def test_open_loop_prediction_matches_the_closed_form_when_overdamped(c_n):
                                  for a, fr, p in terms))
         err.append(abs(f.x[1] - v[i]))
     assert max(err) < 2e-3 * np.max(np.abs(v))
+
+
+@pytest.mark.parametrize('rw_excitation,grows', [(3.0, False), (0.0, True)])
+def test_the_damping_walk_does_not_widen_its_covariance_at_rest(rw_excitation, grows):
+    """ProcessNoise.rw_excitation: at rest (v = 0: no information on the damping) 1 s of
+    prediction leaves P_theta unchanged; with the walk always on (0) it grows by rw^2 t."""
+    m = material('material_4')
+    noise = ProcessNoise(rw_excitation=rw_excitation)
+    f = ContactEKF(ProcessModel.lugre(m, m.c_n), ('delta', 'v'), noise_std=np.array([1e-5, 1e-4]),
+                   noise=noise)
+    f.reset([0.0, 0.0])
+    p0 = f.P[3][3]
+    for _ in range(100):
+        f.predict(0.01, 0.0, 0.0)
+    assert f.x[1] == 0.0
+    assert f.P[3][3] - p0 == pytest.approx(noise.rw_theta ** 2 * 1.0 if grows else 0.0, abs=1e-12)
+    share = ProcessNoise.excitation(1.5e-4, f.v_excite)      # v at 1.5 of its noise std (1e-4)
+    assert ProcessNoise.excitation(3.1e-4, f.v_excite) == 1.0
+    assert share == pytest.approx(1.0 if grows else 0.5)
+
+
+def test_a_staircase_keeps_f_t_better_when_the_walk_pauses_in_the_dwells():
+    """A staircase of the held-out observer evaluation (step01, material_1, sigma 0.01, LuGre
+    data), the filter with the true model adapting c from the truth (the damping floor): with the
+    walk always on, c wanders in the dwells and z, frozen at v = 0, keeps the error (F_t 0.68x
+    raw); with the dwell-aware walk 0.43x. The damping stays within 0.5 % either way."""
+    from contact_estimator.observer.baselines import truth_process_model
+    from contact_estimator.observer.evalset import build_cases, eval_config, simulate_cases
+    cfg = eval_config()
+    name = 'step01/material_1/s0.01/none'
+    es = simulate_cases([c for c in build_cases(cfg) if c.name == name], cfg)[name]
+    s = es.series
+    truth = s.material.sigma0 * s.true_state[:, 2]
+    raw = np.mean(np.abs(s.material.sigma0 * s.measured[:, 2] - truth))
+    ft, c_err = {}, {}
+    for rw_excitation in (0.0, 3.0):
+        pm = replace(truth_process_model(s.material, es.case.effect), c_prior_std=0.3)
+        f = ContactEKF(pm, ('delta', 'v'), noise_std=es.noise_std[:2],
+                       noise=ProcessNoise(rw_excitation=rw_excitation))
+        out = run_filter(f, s.t, s.f_ext, s.measured)
+        ft[rw_excitation] = np.mean(np.abs(out['f_t'] - truth)) / raw
+        after = s.t >= es.case.profile.t_contact + 2.0
+        c_err[rw_excitation] = np.max(np.abs(out['c'][after] / s.material.c_n - 1))
+    assert ft[3.0] < 0.7 * ft[0.0]
+    assert max(c_err.values()) < 0.005

@@ -97,6 +97,8 @@ class ContactEKF:
             else 1e-3 * model.f_ref / model.k
         r_v = noise_std[self.channels.index('v')] if 'v' in self.channels else None
         self.qa, self.qz, self.qth = self.noise.densities(model, r_delta, r_v)
+        self.v_excite = self.noise.excitation_speed(r_delta, r_v)
+        self._qth_step = self.qth       # the walk of this step (ProcessNoise.excitation)
         self.p = model.n_params
         self.n = 3 + self.p
         th0 = [float(theta0)] * self.p if np.ndim(theta0) == 0 else [float(a) for a in theta0]
@@ -235,6 +237,7 @@ class ContactEKF:
         """Propagate over dt; F_ext runs from f0 to f1 (through fm at dt/2 when given, else
         linearly). Phi is the exact Jacobian of this discrete map."""
         rho1, rho2 = self._rho()
+        self._qth_step = self.qth * ProcessNoise.excitation(self.x[1], self.v_excite)
         _, a, b, _, _ = self.model.accel(self.x[0], self.x[1], rho1, rho2, f0)
         n_sub = self._n_sub(dt, a, b)
         q1, q2 = (f1 - f0, 0.0) if fm is None else (4.0 * fm - 3.0 * f0 - f1, 2.0 * (f0 + f1 - 2.0 * fm))
@@ -282,7 +285,7 @@ class ContactEKF:
         Pn[1][1] += qa * dt
         Pn[2][2] += self.qz * dt
         for j in range(3, n):
-            Pn[j][j] += self.qth * dt
+            Pn[j][j] += self._qth_step * dt
         self.P = Pn
 
     def _propagate_cov4(self, dt: float):
@@ -300,7 +303,7 @@ class ContactEKF:
         p11 = T1[0] * f10 + T1[1] * f11 + T1[3] * f13 + qa * dt
         p12 = T1[0] * f20 + T1[1] * f21 + T1[2] * f22 + T1[3] * f23
         p22 = T2[0] * f20 + T2[1] * f21 + T2[2] * f22 + T2[3] * f23 + self.qz * dt
-        p03, p13, p23, p33 = T0[3], T1[3], T2[3], T3[3] + self.qth * dt
+        p03, p13, p23, p33 = T0[3], T1[3], T2[3], T3[3] + self._qth_step * dt
         self.P = [[p00, p01, p02, p03], [p01, p11, p12, p13], [p02, p12, p22, p23],
                   [p03, p13, p23, p33]]
 
@@ -318,7 +321,7 @@ class ContactEKF:
         p11 = T1[0] * f10 + T1[1] * f11 + T1[3] * f13 + T1[4] * f14 + qa * dt
         p12 = T1[0] * f20 + T1[1] * f21 + T1[2] * f22 + T1[3] * f23 + T1[4] * f24
         p22 = T2[0] * f20 + T2[1] * f21 + T2[2] * f22 + T2[3] * f23 + T2[4] * f24 + self.qz * dt
-        q = self.qth * dt
+        q = self._qth_step * dt
         self.P = [[p00, p01, p02, T0[3], T0[4]], [p01, p11, p12, T1[3], T1[4]],
                   [p02, p12, p22, T2[3], T2[4]], [T0[3], T1[3], T2[3], P3[3] + q, P3[4]],
                   [T0[4], T1[4], T2[4], P4[3], P4[4] + q]]

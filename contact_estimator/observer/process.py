@@ -152,7 +152,14 @@ class ProcessNoise:
       `q_force` [N^2 s] overrides it.
     - bristle noise q_z = (kappa_z v_s)^2 [m^2/s] (enters only sigma_Ft: z is not measured);
     - random walk of each theta: q = rw_theta^2 [1/s] (relative drift of the coefficient per
-      sqrt(s)).
+      sqrt(s)), at full rate while the velocity is at least `rw_excitation` times its noise
+      (the v noise std, or the delta noise std / dt_nom when v is not measured) and in
+      proportion to |v| below that (`excitation`). A sample whose velocity is within the noise
+      (a dwell after a step) carries no information on the damping, so the walk must not widen
+      its covariance there: with the full walk through a dwell the damping wandered 0.2-0.6 %
+      and z, which freezes at v = 0, kept that error (F_t 0.31-0.68x raw on steps of the
+      held-out set against 0.02-0.22x for the true-c_n filter). rw_excitation 3 is the usual
+      3-sigma detection level, not fitted; 0 gives the full walk always (before 2026-12-21).
     Defaults chosen on training data only: the 7 training materials on the paper push after 0.5 s
     without contact (the observer runs before contact), sigma 0.01 and 0.02, the classical EKF
     starting 30 % off. kappa_f 0.003-0.1 change nothing visible (Q is far below R: the filter
@@ -167,6 +174,18 @@ class ProcessNoise:
     rw_theta: float = 0.001
     dt_nom: float = 0.01
     q_force: Optional[float] = None
+    rw_excitation: float = 3.0
+
+    def excitation_speed(self, r_delta: float, r_v: Optional[float] = None) -> float:
+        """The speed [m/s] above which the random walk runs at full rate (0: always)."""
+        if self.rw_excitation <= 0.0:
+            return 0.0
+        return self.rw_excitation * (r_v if r_v is not None else r_delta / self.dt_nom)
+
+    @staticmethod
+    def excitation(v: float, speed: float) -> float:
+        """The share of the random walk at velocity v: min(1, |v| / speed) (1 when speed is 0)."""
+        return 1.0 if speed <= 0.0 else min(1.0, abs(v) / speed)
 
     def densities(self, model: ProcessModel, r_delta: float, r_v: Optional[float] = None):
         """(q_a [m^2/s^3], q_z [m^2/s], q_theta [1/s])."""

@@ -72,6 +72,7 @@ class ContactUKF:
             else 1e-3 * model.f_ref / model.k
         r_v = float(std[self.channels.index('v')]) if 'v' in self.channels else None
         self.qa, self.qz, self.qth = self.noise.densities(model, r_delta, r_v)
+        self.v_excite = self.noise.excitation_speed(r_delta, r_v)
         self.p = model.n_params
         self.n = 3 + self.p
         self.theta0 = float(theta0)
@@ -101,7 +102,7 @@ class ContactUKF:
         Q[0, 0], Q[0, 1], Q[1, 1] = self.qa * dt ** 3 / 3, self.qa * dt * dt / 2, self.qa * dt
         Q[1, 0] = Q[0, 1]
         Q[2, 2] = self.qz * dt
-        Q[3:, 3:] = np.eye(self.p) * self.qth * dt
+        Q[3:, 3:] = np.eye(self.p) * self.qth * dt * ProcessNoise.excitation(self.x[1], self.v_excite)
         return Q
 
     def update(self, dt, f_prev, f_now, y) -> Estimate:
