@@ -97,8 +97,7 @@ class ContactEKF:
             else 1e-3 * model.f_ref / model.k
         r_v = noise_std[self.channels.index('v')] if 'v' in self.channels else None
         self.qa, self.qz, self.qth = self.noise.densities(model, r_delta, r_v)
-        self.v_excite = self.noise.excitation_speed(r_delta, r_v)
-        self._qth_step = self.qth       # the walk of this step (ProcessNoise.excitation)
+        self.v_excite, self._qth_step = self.noise.excitation_speed(r_delta, r_v), self.qth
         self.p = model.n_params
         self.n = 3 + self.p
         th0 = [float(theta0)] * self.p if np.ndim(theta0) == 0 else [float(a) for a in theta0]
@@ -148,11 +147,7 @@ class ContactEKF:
 
     def _n_sub(self, dt: float, a: float, b: float) -> int:
         disc = 0.25 * b * b + a
-        # |lambda h| <= lam_h_max for the fastest mode in both regimes (as ukf.propagate_array).
-        # Overdamped modes were held only to RK4's stability (<= 2) before: near critical damping
-        # (a Hunt-Crossley or quadratic term on a stiff material) both modes carry the forced
-        # response, and RK4 at |lambda h| 1.2-1.9 biased the predicted v by 1/4 of its noise std
-        # every step, which the adapted damping absorbed (c 1.7 % off on noise-free data)
+        # |lambda h| <= lam_h_max for the fastest mode, overdamped too (stability alone biased v)
         lam = math.sqrt(-a) if disc < 0 else 0.5 * abs(b) + math.sqrt(disc)
         ns = dt * lam / self.lam_h_max
         return MAX_SUB if ns >= MAX_SUB else max(1, int(math.ceil(ns)))
