@@ -141,3 +141,26 @@ def test_observer_rules_nis_band_and_input_silence():
     # below error_periods: the STALE rule as before; error_periods 0 (trajectory mode): never ERROR
     assert assess(rules, Observation(**dict(flowing, silence_s=0.7)))[0] == 3
     assert assess(HealthRules(), Observation(**dict(flowing, silence_s=30.0)))[0] == 3
+
+
+def test_the_damping_walk_parameters_reach_the_filter():
+    """damping_walk / damping_walk_excitation (node parameters) set the EKF's random walk of the
+    damping and its pause at rest; the observer with the defaults equals the offline EKF with the
+    default ProcessNoise (test above); a negative value is refused naming the parameter."""
+    from contact_estimator.ros.estimator_params import PARAM_BY_NAME, observer_settings
+    s, std = stream('material_3', forcing=SHIFT, t_end=1.0, seed=7)
+    runs = {}
+    for walk, excitation in ((0.001, 3.0), (0.0, 3.0), (0.002, 0.0)):
+        settings = ObserverSettings(noise={'delta': std[0], 'v': std[1], 'z': 0.0},
+                                    damping_walk=walk, damping_walk_excitation=excitation)
+        mode = ObserverMode(ClassicalPrior(), settings)
+        runs[(walk, excitation)] = _feed(mode, s, 'state_first')
+        f = mode.filter
+        assert f.qth == pytest.approx(walk ** 2)
+        assert (f.v_excite > 0) == (excitation > 0)
+    assert [e.obs.c for e in runs[(0.0, 3.0)]] != [e.obs.c for e in runs[(0.001, 3.0)]]
+    p = {q.name: q.default for q in PARAM_BY_NAME.values()}
+    assert observer_settings(p).process_noise().rw_theta == 0.001
+    for name in ('damping_walk', 'damping_walk_excitation'):
+        with pytest.raises(ValueError, match=f'parameter {name} out of range'):
+            observer_settings(dict(p, **{name: -1.0}))

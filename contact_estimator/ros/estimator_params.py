@@ -52,6 +52,11 @@ PARAMS = [
     Param('c_prior', 0.0, 'float',
           'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
     Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
+    Param('damping_walk', 0.001, 'float',
+          'observer: random walk of log(c) [1/sqrt(s)]: how fast the damping may drift (0 = constant)'),
+    Param('damping_walk_excitation', 3.0, 'float',
+          'observer: the walk runs at full rate from this many noise stds of v, in proportion below '
+          '(no drift where the stream says nothing about the damping; 0 = always full rate)'),
     Param('nis_window', 1.0, 'float', 'observer: NIS consistency window [s] (model-mismatch WARN)'),
     Param('nis_alpha', 1e-3, 'float', 'observer: two-sided false-alarm probability of the NIS chi-square band'),
     Param('error_periods', 100.0, 'float',
@@ -128,4 +133,5 @@ def observer_settings(p: dict) -> ObserverSettings:
     restart = p['error_periods'] / p['expected_rate'] if p['expected_rate'] > 0 and p['error_periods'] > 0 \
         else math.inf
     return ObserverSettings(tuple(p['observer_channels']), {c: p[f'noise_{c}'] for c in ('delta', 'v', 'z')},
-                            p['c_prior'], p['c_prior_std'], p['nis_window'], p['nis_alpha'], restart)
+                            p['c_prior'], p['c_prior_std'], p['nis_window'], p['nis_alpha'], restart,
+                            p['damping_walk'], p['damping_walk_excitation'])

@@ -173,6 +173,8 @@ class ObserverSettings:
     nis_window: float = 1.0
     nis_alpha: float = 1e-3
     restart_after_s: float = 1.0
+    damping_walk: float = 0.001               # observer.process.ProcessNoise.rw_theta
+    damping_walk_excitation: float = 3.0      # ProcessNoise.rw_excitation
 
     def __post_init__(self):
         ch = tuple(self.channels)
@@ -183,10 +185,17 @@ class ObserverSettings:
             if not (math.isfinite(v) and v >= 0):
                 raise ValueError(f'parameter noise_{c} must be finite and >= 0 (0 = estimated), got {v!r}')
         checks = (('c_prior', self.c_prior >= 0), ('c_prior_std', self.c_prior_std > 0),
-                  ('nis_window', self.nis_window > 0), ('nis_alpha', 0 < self.nis_alpha < 1))
+                  ('nis_window', self.nis_window > 0), ('nis_alpha', 0 < self.nis_alpha < 1),
+                  ('damping_walk', self.damping_walk >= 0),
+                  ('damping_walk_excitation', self.damping_walk_excitation >= 0))
         for name, ok in checks:
             if not (math.isfinite(getattr(self, name)) and ok):
                 raise ValueError(f'parameter {name} out of range: {getattr(self, name)!r}')
+
+    def process_noise(self):
+        from contact_estimator.observer import ProcessNoise
+        return ProcessNoise(rw_theta=float(self.damping_walk),
+                            rw_excitation=float(self.damping_walk_excitation))
 
     @property
     def adaptive(self) -> bool:
@@ -238,7 +247,8 @@ class ObserverMode:
         from contact_estimator.observer import ContactEKF
         s = self.settings
         pm = self.prior.process_model(material, s.c_prior, s.c_prior_std)
-        self.filter = ContactEKF(pm, s.channels, noise_std=s.noise_std(pm), adaptive_R=s.adaptive)
+        self.filter = ContactEKF(pm, s.channels, noise_std=s.noise_std(pm), adaptive_R=s.adaptive,
+                                 noise=s.process_noise())
         self._material = material
         self.reset()
 
