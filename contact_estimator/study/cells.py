@@ -2,8 +2,9 @@
 import math
 import platform
 import subprocess
+from functools import lru_cache
 from pathlib import Path
-from typing import Dict, List, Optional
+from typing import List, Optional
 
 import numpy as np
 
@@ -67,9 +68,9 @@ NUMERIC_CODE = ('contact_estimator.config', 'contact_estimator.physics', 'contac
 
 
 # The code of each kind of cell, a subset of NUMERIC_CODE: a trained cell runs no observer and no
-# classical estimator (test_study_cell_code runs one in a fresh process and checks what it
-# imports), so a change there leaves the trained cells of a study valid; a classical cell is cheap
-# and takes all of it.
+# classical estimator (test_study_cell_code runs trained cells in a fresh process under a profile
+# hook and checks which functions run), so a change there leaves the trained cells of a study
+# valid; a classical cell is cheap and takes all of it.
 _NOT_TRAINED = ('contact_estimator.observer', 'contact_estimator.study.classical')
 CELL_CODE = {'trained': tuple(m for m in NUMERIC_CODE if m not in _NOT_TRAINED),
              'classical': NUMERIC_CODE}
@@ -79,24 +80,26 @@ def cell_code_kind(cell: dict) -> str:
     return 'classical' if cell.get('kind') == 'classical' else 'trained'
 
 
-def numeric_sources(modules=NUMERIC_CODE) -> List[Path]:
-    """The source files of `modules` (default NUMERIC_CODE), found by the import system without
-    importing them (not a hand list, and not what happens to be in sys.modules: the same on the
-    head and on every worker)."""
-    import importlib.util
-    files = []
-    for name in modules:
-        spec = importlib.util.find_spec(name)
-        if spec.submodule_search_locations is not None:
-            for folder in spec.submodule_search_locations:
-                files += sorted(Path(folder).rglob('*.py'))
-        else:
-            files.append(Path(spec.origin))
-    return files
-
-
 def _package_root() -> Path:
     return Path(__file__).resolve().parent.parent
+
+
+def _module_paths(name: str):
+    """(path relative to the package root, is a package) of a module of NUMERIC_CODE."""
+    rel = name.split('.', 1)[1].replace('.', '/')
+    return (rel, True) if (_package_root() / rel).is_dir() else (rel + '.py', False)
+
+
+def numeric_sources(modules=NUMERIC_CODE) -> List[Path]:
+    """The source files of `modules` (default NUMERIC_CODE): every .py under a package, sorted,
+    or the module's file; found on disk without importing them (not a hand list, and not what
+    happens to be in sys.modules: the same on the head and on every worker). code_hash_at lists
+    the same files at a git commit."""
+    root, files = _package_root(), []
+    for name in modules:
+        rel, package = _module_paths(name)
+        files += sorted((root / rel).rglob('*.py')) if package else [root / rel]
+    return files
 
 
 def _digest(items) -> str:
@@ -116,34 +119,20 @@ def code_hash(modules=NUMERIC_CODE) -> str:
                    for path in numeric_sources(modules))
 
 
-_CELL_CODE_HASHES: Dict[str, str] = {}
+@lru_cache(maxsize=None)
+def _kind_code_hash(kind: str) -> str:
+    return code_hash(CELL_CODE[kind])
 
 
 def cell_code_hash(cell: dict) -> str:
     """The hash of the code that decides this cell's numbers (CELL_CODE of its kind)."""
-    kind = cell_code_kind(cell)
-    if kind not in _CELL_CODE_HASHES:
-        _CELL_CODE_HASHES[kind] = code_hash(CELL_CODE[kind])
-    return _CELL_CODE_HASHES[kind]
+    return _kind_code_hash(cell_code_kind(cell))
 
 
-def _module_paths(name: str):
-    """(relative path, is a package) of a module of NUMERIC_CODE, from its dotted name."""
-    rel = name.split('.', 1)[1].replace('.', '/')
-    return (rel, True) if (_package_root() / rel).is_dir() else (rel + '.py', False)
-
-
-_AT_COMMIT: Dict[tuple, Optional[str]] = {}
-
-
+@lru_cache(maxsize=None)
 def code_hash_at(commit: str, modules=NUMERIC_CODE) -> Optional[str]:
     """code_hash(modules) of the package at git `commit`: the same files in the same order, read
     with `git show`; None without git, a checkout of the package or that commit."""
-    import subprocess
-    key = (commit, tuple(modules))
-    if key in _AT_COMMIT:
-        return _AT_COMMIT[key]
-
     def git(*args, text=True):
         return subprocess.run(['git', '-C', str(_package_root()), *args], capture_output=True,
                               text=text, timeout=30, check=True).stdout
@@ -161,11 +150,9 @@ def code_hash_at(commit: str, modules=NUMERIC_CODE) -> Optional[str]:
             for f in files:
                 items.append((f.as_posix(), git('show', f'{commit}:{prefix}{f.as_posix()}',
                                                 text=False)))
-        out = _digest(items)
     except (OSError, ValueError, subprocess.SubprocessError):
-        out = None
-    _AT_COMMIT[key] = out
-    return out
+        return None
+    return _digest(items)
 
 
 def recorded_cell_code_hash(info: dict) -> Optional[str]:

@@ -32,7 +32,8 @@ from typing import Dict, List, Optional
 
 from contact_estimator.study.cell_task import (CellOutcome, CellPayload, derivable, train_kwargs,
                                                worker_identity)
-from contact_estimator.study.cells import cell_code_kind, expand_cells, study_hash, versions
+from contact_estimator.study.cells import (cell_code_hash, cell_code_kind, expand_cells,
+                                           recorded_cell_code_hash, study_hash, versions)
 from contact_estimator.study.executor import make_executor
 from contact_estimator.study.results import SCHEMA, CellStore, load_results, write_results
 
@@ -103,7 +104,6 @@ def open_results(path: Path, chash: str, log) -> dict:
 def stale_cells(results: dict) -> Dict[str, str]:
     """{id: why} of the finished cells of `results` whose code (cells.CELL_CODE of their kind)
     is not this package's: changed since they ran, or not known."""
-    from contact_estimator.study.cells import cell_code_hash, recorded_cell_code_hash
     out = {}
     for cid, info in (results.get('cells') or {}).items():
         if info.get('status') != 'ok':
