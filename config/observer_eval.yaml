@@ -51,6 +51,11 @@ observer:
   channels: [delta, v]     # z unmeasured in every filter
   c_prior_std: 0.3         # prior 1 sigma of log(c / c_prior)
   nis_alpha: 1.0e-3
+# The reachable verdict beside the strict one (observer/targets.py): a failing case does not count
+# there when the floor (true model) fails the limit too and the learned observer is within 1.1x of
+# it, or, in the comparisons between two estimators, when the learned F_n error is at most this
+# fraction of the raw error (there the ratio compares noise draws). The strict verdict counts all.
+negligible_error: 0.01
 truth_substeps: 10         # fixed-step RK4 substeps per sample of the ground truth (1 ms)
 models:                    # what `observer eval` trains when no checkpoint is given
   dynamics_preset: paper

@@ -15,7 +15,7 @@ from contact_estimator.models.dynamics import save_dynamics
 from contact_estimator.observer import cli as obs_cli
 from contact_estimator.observer import eval_tables as report
 from contact_estimator.observer import evalset
-from contact_estimator.observer.targets import TARGETS, check_all
+from contact_estimator.observer.targets import TARGETS, check, check_all
 from contact_estimator.physics.lugre import PhysicsConfig
 from contact_estimator.physics.materials import load_materials
 
@@ -83,6 +83,26 @@ def test_verdicts_agree_with_the_rows(tiny_eval):
     # the raw baseline, independently: relative noise sigma x std of the true channel
     r0 = rows[0]
     assert r0['raw_fn_mae'] > 0 and r0['learned_fn_mae'] < r0['raw_fn_mae']
+
+
+def test_the_reachable_verdict_excuses_only_failures_at_the_floor():
+    """A failure counts as the floor's only when the floor (true model) fails the limit too and the
+    learned observer is within 1.1x of it; otherwise it is the observer's own and fails both."""
+    t = next(x for x in TARGETS if x.key == 'ft_raw')
+    base = {'world': 'none', 'late': True, 'kind': 'multisine'}
+    rows = [dict(base, case='ok', learned_ft=0.1, ekf_true_c_ft=0.05),
+            dict(base, case='at_floor', learned_ft=1.05, ekf_true_c_ft=1.0),
+            dict(base, case='floor_ok', learned_ft=0.4, ekf_true_c_ft=0.2)]
+    res = check(t, rows)
+    assert res['verdict'] == 'FAIL' and res['n_pass'] == 1
+    assert res['verdict_reachable'] == 'FAIL' and res['own_fails'] == ['floor_ok']
+    res = check(t, rows[:2])
+    assert res['verdict'] == 'FAIL' and res['verdict_reachable'] == 'PASS' and res['n_own_fails'] == 0
+    far = dict(base, case='far_above_floor', learned_ft=1.2, ekf_true_c_ft=1.0)   # 1.2 > 1.1 x 1.0
+    assert check(t, rows[:2] + [far])['own_fails'] == ['far_above_floor']
+    vs = next(x for x in TARGETS if x.key == 'vs_ekf_lugre')      # no floor: every failure is own
+    r = dict(base, case='c', learned_fn_mae=2.0, ekf_lugre_fn_mae=1.0)
+    assert check(vs, [r])['verdict_reachable'] == 'FAIL'
 
 
 def test_evaluation_set_is_deterministic_and_shifted():

@@ -144,7 +144,8 @@ def run_eval(args) -> int:
                                      pinn, keep, _progress)
     t_eval = time.perf_counter() - t0
     wrong = _wrong_descriptor(streams, cfg, noise, learned['none'], mats) if 'none' in learned else {}
-    summary = {'rows': rows, 'targets': targets.check_all(rows), 'classical_bar': targets.classical_bar(rows),
+    checks = targets.check_all(rows, float(cfg.get('negligible_error', targets.NEGLIGIBLE)))
+    summary = {'rows': rows, 'targets': checks, 'classical_bar': targets.classical_bar(rows),
                'models': info, 'learned_prior_error': priors, 'wrong_descriptor': wrong,
                'seconds': {'simulate': t_sim, 'evaluate': t_eval, 'total': time.perf_counter() - t_start},
                'quick': bool(args.quick), 'n_cases': len(rows)}
@@ -209,8 +210,9 @@ def _write(out: Path, summary: dict, cfg: dict, kept: dict, args) -> None:
     LOG.info('wrote %s', out / 'eval_table.md')
     for c in summary['targets']:
         if c['n']:
-            LOG.info('%s %s: %d/%d, worst %.4g (%s)', c['verdict'], c['key'], c['n_pass'], c['n'],
-                     c['worst'], c['worst_case'])
+            LOG.info('%s %s: %d/%d, worst %.4g (%s); where reachable %s (%d own failures)',
+                     c['verdict'], c['key'], c['n_pass'], c['n'], c['worst'], c['worst_case'],
+                     c['verdict_reachable'], c['n_own_fails'])
 
 
 def _json(x):

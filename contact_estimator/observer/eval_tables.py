@@ -19,10 +19,16 @@ def _fmt(v, pct=False) -> str:
     return f'{100 * v:.2f} %' if pct else (f'{v:.3f}' if abs(v) < 100 else f'{v:.0f}')
 
 
+def _own(c: dict) -> str:
+    own = c.get('own_fails') or []
+    return f"{len(own)}: " + ', '.join(own[:4]) + (' ...' if len(own) > 4 else '') if own else '0'
+
+
 def targets_table(checks: List[dict]) -> str:
     worlds = sorted({w for c in checks for w in c.get('by_world', {})})
     head = ['target', 'limit', 'cases passing', 'worst (case)', 'floor on the failures',
-            *[f'{w}: pass / worst' for w in worlds], 'verdict']
+            *[f'{w}: pass / worst' for w in worlds], 'verdict', 'own failures',
+            'verdict where reachable']
     lines = ['| ' + ' | '.join(head) + ' |', '|' + '---|' * len(head)]
     for c in checks:
         if c['n'] == 0:
@@ -38,7 +44,8 @@ def targets_table(checks: List[dict]) -> str:
             per.append(f"{b['n_pass']}/{b['n']} / {_fmt(b['worst'], pct)}" if b.get('n') else '-')
         lines.append('| ' + ' | '.join([c['text'], _fmt(c['limit'], pct), f"{c['n_pass']}/{c['n']}",
                                          f"{_fmt(c['worst'], pct)} ({c['worst_case']})", floor,
-                                         *per, f"**{c['verdict']}**"]) + ' |')
+                                         *per, f"**{c['verdict']}**", _own(c),
+                                         f"**{c['verdict_reachable']}**"]) + ' |')
     return '\n'.join(lines)
 
 
@@ -98,7 +105,11 @@ def write_markdown(path: Path, summary: dict, header: str) -> None:
              'the damping target\'s floor is that model adapting what the learned observer adapts '
              '(c, and the effect\'s scale), started at the truth. '
              'Damping: max |c/c_n - 1| from 2 s after '
-             'contact (after the filter start for late starts).',
+             'contact (after the filter start for late starts). "Verdict where reachable" counts a '
+             'failing case as the floor\'s when the floor is above the limit too and the learned '
+             'observer within 1.1x of the floor (no observer of delta and v can do better there: '
+             'a late start cannot know z0, which enters neither delta nor v; an effect on a push '
+             'that does not excite it reads as damping); the strict verdict counts every case.',
              '## Median / worst by data world', world_summary(rows)]
     if bar:
         parts += ['## The classical LuGre EKF against the issue\'s bar',

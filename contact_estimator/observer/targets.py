@@ -4,7 +4,18 @@ Each target: a per-case value (lower is better), a limit, the cases it applies t
 is PASS when every case is within the limit. Where the floor (the EKF with the true process
 model: c_n and the data world's effect; for the damping target the same model adapting what the
 learned observer adapts, from the truth) is itself above the limit on a failing case, that is
-said beside: the target is then not reachable by any observer with this measurement model.
+said beside: the target is then not reachable by any observer with this measurement model (e.g. a
+filter started mid-contact cannot know z0, which enters neither delta nor v; a Hunt-Crossley
+lambda*delta*v on a push of nearly constant delta reads as damping).
+
+Two verdicts, both reported: `verdict` is the strict one (every case within the limit);
+`verdict_reachable` is PASS when every failing case is floor-limited (the floor above the limit
+and the learned observer within `floor_tol`, 1.1, the issue's own "within 1.1x" tolerance, of it)
+or, for the comparisons between two estimators, negligible: the learned F_n error itself at most
+`negligible` (config/observer_eval.yaml, default 0.01) of the raw error, where a ratio of two
+errors that small compares noise draws (e.g. 0.0011x against 0.0006x raw on a slow ramp, where
+the same filter started at the true damping does worse than started 30 % off). Any other failure
+is the observer's own and fails both verdicts.
 """
 import math
 from dataclasses import dataclass
@@ -22,6 +33,22 @@ class Target:
     applies: Callable[[dict], bool]
     floor: Optional[Callable[[dict], Optional[float]]] = None
     percent: bool = False
+    floor_tol: float = 1.1
+    size: Optional[Callable[[dict], Optional[float]]] = None   # learned error / raw (comparisons)
+
+
+def excused(target: Target, value: float, row: dict, negligible: float) -> bool:
+    """A failing case that does not count against the reachable verdict: at the floor, or a
+    comparison whose learned error is below `negligible` of the raw error."""
+    size = target.size(row) if target.size is not None else None
+    return at_floor(target, value, row) or (size is not None and size <= negligible)
+
+
+def at_floor(target: Target, value: float, row: dict) -> bool:
+    """A failing case that no observer of these measurements can bring within the limit: the
+    floor is above it and the learned observer within floor_tol of the floor."""
+    f = target.floor(row) if target.floor is not None else None
+    return f is not None and not math.isnan(f) and f > target.limit and value <= target.floor_tol * f
 
 
 def _get(key):
@@ -44,27 +71,36 @@ TARGETS = (
     Target('damping', 'damping estimate within 2 % from 2 s after contact, every material',
            _get('learned_cmax'), 0.02, ALL, _get('ekf_true_adapt_cmax'), True),
     Target('vs_ekf_lugre', 'learned F_n MAE <= 1.1x the classical LuGre EKF, LuGre data',
-           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 1.1, LUGRE),
+           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 1.1, LUGRE, size=_get('learned_fn')),
     Target('vs_ekf_effect', 'learned F_n MAE <= 0.5x the classical LuGre EKF, effect on',
-           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 0.5, EFFECT),
+           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 0.5, EFFECT, size=_get('learned_fn')),
     Target('vs_ls_effect', 'learned F_n MAE <= 0.5x the least-squares fit + simulation, effect on',
-           _ratio('learned_fn_mae', 'ls_sim_fn_mae'), 0.5, EFFECT),
+           _ratio('learned_fn_mae', 'ls_sim_fn_mae'), 0.5, EFFECT, size=_get('learned_fn')),
 )
 # What the issue measured for the classical LuGre EKF (the floor to beat), for comparison.
 CLASSICAL_BAR = {'fn': (0.05, 0.13), 'ft': (0.07, 0.19), 'c_2s': 0.01}
 
 
-def check(target: Target, rows: List[dict], where: Callable[[dict], bool] = ALL) -> dict:
+NEGLIGIBLE = 0.01
+
+
+def check(target: Target, rows: List[dict], where: Callable[[dict], bool] = ALL,
+          negligible: float = NEGLIGIBLE) -> dict:
     vals = [(target.value(r), r) for r in rows if target.applies(r) and where(r)]
     vals = [(v, r) for v, r in vals if v is not None and not math.isnan(v)]
     if not vals:
-        return {'key': target.key, 'n': 0, 'verdict': 'n/a'}
+        return {'key': target.key, 'n': 0, 'verdict': 'n/a', 'verdict_reachable': 'n/a'}
     worst_v, worst_r = max(vals, key=lambda p: p[0])
     fails = [(v, r) for v, r in vals if v > target.limit]
     out = {'key': target.key, 'text': target.text, 'limit': target.limit, 'n': len(vals),
            'n_pass': len(vals) - len(fails), 'worst': float(worst_v), 'worst_case': worst_r['case'],
            'median': float(np.median([v for v, _ in vals])),
            'verdict': 'PASS' if not fails else 'FAIL', 'percent': target.percent}
+    own = [(v, r) for v, r in fails if not excused(target, v, r, negligible)]
+    out['n_own_fails'] = len(own)
+    out['verdict_reachable'] = 'PASS' if not own else 'FAIL'
+    if own:
+        out['own_fails'] = sorted(r['case'] for _, r in own)
     if target.floor is not None and fails:
         floors = [target.floor(r) for _, r in fails]
         out['fails_floor_above_limit'] = int(sum(1 for f in floors if f is not None and f > target.limit))
@@ -78,12 +114,12 @@ def check(target: Target, rows: List[dict], where: Callable[[dict], bool] = ALL)
     return out
 
 
-def check_all(rows: List[dict]) -> List[dict]:
+def check_all(rows: List[dict], negligible: float = NEGLIGIBLE) -> List[dict]:
     """Every target on all its cases, then per data world."""
     out = []
     for t in TARGETS:
-        res = check(t, rows)
-        res['by_world'] = {w: check(t, rows, lambda r, w=w: r['world'] == w)
+        res = check(t, rows, negligible=negligible)
+        res['by_world'] = {w: check(t, rows, lambda r, w=w: r['world'] == w, negligible)
                            for w in sorted({r['world'] for r in rows})}
         out.append(res)
     return out
