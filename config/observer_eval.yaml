@@ -50,6 +50,7 @@ initial_damping: [1.3, 0.7]   # classical EKF's initial damping guess / c_n, alt
 observer:
   channels: [delta, v]     # z unmeasured in every filter
   c_prior_std: 0.3         # prior 1 sigma of log(c / c_prior)
+  b_prior_std: 0.3         # prior 1 sigma of the log scale of the learned effect (b2, b3, residual)
   nis_alpha: 1.0e-3
 # The reachable verdict beside the strict one (observer/targets.py): a failing case does not count
 # there when the floor (true model) fails the limit too and the learned observer is within 1.1x of

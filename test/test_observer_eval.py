@@ -149,3 +149,19 @@ def test_observer_run_on_a_bag(tmp_path, capsys):
     lines = (tmp_path / 'e.csv').read_text().splitlines()
     assert len(lines) == 1 + len(data.series[0].t)
     assert obs_cli.main(['run', '--bag', str(bag), '--model', str(tmp_path / 'missing.pt')]) == 2
+
+
+def test_the_validation_set_shares_nothing_drawn_with_the_evaluation_set():
+    """config/observer_val.yaml, where the observer's settings are chosen: other profiles, contact
+    times and noise seeds, other materials outside the table; the same training materials."""
+    ev, va = evalset.eval_config(), evalset.eval_config(False, 'config/observer_val.yaml')
+    assert va['materials']['training'] == ev['materials']['training']
+    pe, pv = evalset.build_profiles(ev), evalset.build_profiles(va)
+    assert not {repr(p.forcing.profile) for p in pe} & {repr(p.forcing.profile) for p in pv}
+    assert [p.t_contact for p in pe] != [p.t_contact for p in pv]
+    out = lambda cfg: {(d['k'], d['c_n']) for d in cfg['materials']['outside']}    # noqa: E731
+    assert out(ev) and out(va) and not out(ev) & out(va)
+    ce, cv = evalset.build_cases(ev), evalset.build_cases(va)
+    assert {c.material.name for c in cv if c.group == 'outside'} == \
+        {d['name'] for d in va['materials']['outside']}
+    assert not {tuple(c.seed) for c in ce} & {tuple(c.seed) for c in cv}

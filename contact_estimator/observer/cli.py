@@ -131,8 +131,9 @@ def run_eval(args) -> int:
     streams = evalset.simulate_cases(cases, cfg)
     t_sim = time.perf_counter() - t0
     c_std = float(cfg['observer']['c_prior_std'])
+    b_std = float(cfg['observer'].get('b_prior_std', 0.3))
     mats = {c.material.name: c.material for c in cases}
-    learned = {w: {n: ProcessModel.learned(m.process_coefficients(mat), c_std) for n, mat in mats.items()}
+    learned = {w: {n: ProcessModel.learned(m.process_coefficients(mat), c_std, b_prior_std=b_std) for n, mat in mats.items()}
                for w, m in models.items()}
     priors = {w: {n: pm.c_prior / mats[n].c_n - 1.0 for n, pm in d.items()} for w, d in learned.items()}
     keep = {next((c.name for c in cases if c.profile.name == p and not c.late), None)
@@ -187,10 +188,13 @@ def _write(out: Path, summary: dict, cfg: dict, kept: dict, args) -> None:
     prior = summary['learned_prior_error'].get('none', {})
     header = '\n'.join([
         '# Observer evaluation' + (' (quick: a smoke run, not for reporting)' if summary['quick'] else ''),
-        '', f"Regenerate: `contact-estimator observer eval{' --quick' if summary['quick'] else ''} "
-        f"--out {args.out}` ({summary['n_cases']} cases, {summary['seconds']['total']:.0f} s on "
-        'this machine). Config: config/observer_eval.yaml; nothing in it is used for training or '
-        'tuning.', '', f'Learned models (one per data world, trained on the paper push of the 7 '
+        '', f"Regenerate: `contact-estimator observer eval{' --quick' if summary['quick'] else ''}"
+        f"{f' --config {args.config}' if args.config else ''}{' --no-pinn' if args.no_pinn else ''} "
+        f"--out {args.out}` "
+        f"({summary['n_cases']} cases, {summary['seconds']['total']:.0f} s on this machine). "
+        + (f'Config: {args.config}.' if args.config else
+           'Config: config/observer_eval.yaml; nothing in it is used for training or tuning.'),
+        '', f'Learned models (one per data world, trained on the paper push of the 7 '
         f'training materials): {worlds}.', '',
         'Learned prior c_hat(e) vs c_n (LuGre model): ' + ', '.join(
             f'{n} {100 * v:+.1f} %' for n, v in sorted(prior.items())) + '.'])
