@@ -10,6 +10,7 @@ arrays, the ground truth k delta of the stream, raw k delta_meas. Every wait is 
 import signal
 
 import numpy as np
+import pytest
 from node_helpers import diag_values, output_of, start, stamps_of, stop, wait_exit
 from observer_node_helpers import ObserverProbe, replay_params, shift_bag
 from observer_helpers import tiny_dynamics
@@ -41,8 +42,12 @@ def test_live_observer_matches_the_offline_observer_on_an_unseen_push(ros_env, t
     try:
         probe.spin_until(probe.outputs_matched, 45, 'the estimator outputs')
         rep = start('replay_node', 'contact_replay', replay_params(bag, 'material_3', 4.0), ros_env, tmp_path, 'rep')
-        probe.spin_until(lambda: len(probe.wrench) >= n and len(probe.observer) >= n, 60,
-                         f'{n} estimates ({len(probe.wrench)} so far)')
+        try:
+            probe.spin_until(lambda: len(probe.wrench) >= n and len(probe.observer) >= n, 60,
+                             f'{n} estimates ({len(probe.wrench)} so far)')
+        except pytest.fail.Exception as exc:     # say why: the nodes' own logs (seen once under load)
+            pytest.fail(f'{exc}\n--- estimator:\n{output_of(est)[-4000:]}\n--- replay:\n'
+                        f'{output_of(rep)[-4000:]}')
         assert wait_exit(rep, 30) == 0 and 'timed out' not in output_of(rep), output_of(rep)
         # a time-indexed checkpoint at run time: refused with the reason, the dynamics model stays
         result = probe.set_param('model_path', str(tiny_model))
