@@ -131,7 +131,7 @@ def run_eval(args) -> int:
     streams = evalset.simulate_cases(cases, cfg)
     t_sim = time.perf_counter() - t0
     c_std = float(cfg['observer']['c_prior_std'])
-    b_std = float(cfg['observer'].get('b_prior_std', 0.3))
+    b_std = float(cfg['observer']['b_prior_std'])
     mats = {c.material.name: c.material for c in cases}
     learned = {w: {n: ProcessModel.learned(m.process_coefficients(mat), c_std, b_prior_std=b_std) for n, mat in mats.items()}
                for w, m in models.items()}
@@ -145,7 +145,7 @@ def run_eval(args) -> int:
                                      pinn, keep, _progress)
     t_eval = time.perf_counter() - t0
     wrong = _wrong_descriptor(streams, cfg, noise, learned['none'], mats) if 'none' in learned else {}
-    checks = targets.check_all(rows, float(cfg.get('negligible_error', targets.NEGLIGIBLE)))
+    checks = targets.check_all(rows, float(cfg['negligible_error']))
     summary = {'rows': rows, 'targets': checks, 'classical_bar': targets.classical_bar(rows),
                'models': info, 'learned_prior_error': priors, 'wrong_descriptor': wrong,
                'seconds': {'simulate': t_sim, 'evaluate': t_eval, 'total': time.perf_counter() - t_start},

@@ -109,7 +109,9 @@ def write_markdown(path: Path, summary: dict, header: str) -> None:
              'failing case as the floor\'s when the floor is above the limit too and the learned '
              'observer within 1.1x of the floor (no observer of delta and v can do better there: '
              'a late start cannot know z0, which enters neither delta nor v; an effect on a push '
-             'that does not excite it reads as damping); the strict verdict counts every case.',
+             'that does not excite it reads as damping), and a comparison between two estimators as '
+             'negligible when the learned F_n error is at most negligible_error (config) of the raw '
+             'error; the strict verdict counts every case.',
              '## Median / worst by data world', world_summary(rows)]
     if bar:
         parts += ['## The classical LuGre EKF against the issue\'s bar',
