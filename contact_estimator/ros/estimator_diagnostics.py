@@ -64,6 +64,8 @@ class EstimatorDiagnostics:
             obs = self.observe()
             level, message = assess(self.rules, obs)
             vals.update({'input_silence_s': round(obs.silence_s, 3), 'input_publishers': obs.publishers})
+            # the writers' own matches (not the graph): a subscriber counted here receives what follows
+            vals.update({f'{name}_subscribers': pub.get_subscription_count() for name, pub in self.pubs.items()})
         else:
             level, message = OK, (f'inactive (lifecycle): input ignored ({self.stats.ignored_inactive} so far), '
                                   f'nothing published; activate to estimate')
