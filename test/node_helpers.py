@@ -127,7 +127,7 @@ def wait_until(cond, timeout: float, what: str, poll: float = 0.05):
         if value:
             return value
         if time.monotonic() >= deadline:
-            pytest.fail(f'timed out after {timeout} s waiting for {what}')
+            pytest.fail(f'timed out after {timeout} s waiting for {what() if callable(what) else what}')
         time.sleep(poll)
 
 
@@ -145,7 +145,7 @@ def diag_values(arr):
 class Probe:
     """In-process test node: publishes raw input, collects outputs, calls parameter services."""
 
-    def __init__(self, context, prefix='/bad', input_qos=None, node='/contact_estimator'):
+    def __init__(self, context, prefix='/bad', input_qos=None, node='/contact_estimator', outputs=True):
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
         from geometry_msgs.msg import WrenchStamped
@@ -163,7 +163,8 @@ class Probe:
             QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                        durability=DurabilityPolicy.TRANSIENT_LOCAL))
         self.wrench, self.diags = [], []
-        self.node.create_subscription(WrenchStamped, f'{node}/wrench', self.wrench.append, qos)
+        if outputs:
+            self.node.create_subscription(WrenchStamped, f'{node}/wrench', self.wrench.append, qos)
         self.node.create_subscription(DiagnosticArray, '/diagnostics', self.diags.append, 100)
 
     def spin_until(self, cond, timeout, what):
@@ -172,7 +173,7 @@ class Probe:
             if cond():
                 return
             self.executor.spin_once(timeout_sec=0.05)
-        pytest.fail(f'timed out after {timeout} s waiting for {what}')
+        pytest.fail(f'timed out after {timeout} s waiting for {what() if callable(what) else what}')
 
     def call(self, srv_type, name, request, timeout=20.0):
         client = self.node.create_client(srv_type, name)

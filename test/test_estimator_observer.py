@@ -5,13 +5,20 @@ input on every output, its 1 sigma and the observer array; the live F_n MAE with
 offline observer on the same stream; a time-indexed checkpoint set at run time is refused, and
 so is the classical model (model_path '') while an explicit descriptor without c_prior is in use.
 
+The outputs are collected by the project's recorder node (its own process, as `ros2 bag record`
+would) and read back with the mcap library. (An in-process rclpy probe as the only subscriber
+received 0 of 801 estimates in about 2 runs of 5 on this loaded 2-core machine, with both the
+probe's readers and the estimator's writers matched and the estimator's diagnostics delivered; a
+recorder process got all 801 in every run. Not understood; the probe still reads the diagnostics
+and sets parameters.)
+
 Oracles: observer.run_filter (the offline observer) with the same process model on the bag's
 arrays, the ground truth k delta of the stream, raw k delta_meas. Every wait is bounded."""
 import signal
 
 import numpy as np
-import pytest
-from node_helpers import diag_values, output_of, start, stamps_of, stop, wait_exit
+from node_helpers import (diag_values, output_of, read_mcap_independent, start, stamps_of, stop, wait_exit,
+                          wait_for_text)
 from observer_node_helpers import ObserverProbe, replay_params, shift_bag
 from observer_helpers import tiny_dynamics
 
@@ -33,22 +40,25 @@ def test_live_observer_matches_the_offline_observer_on_an_unseen_push(ros_env, t
     ckpt = save_dynamics(tmp_path / 'dyn.pt', model, cfg, [x.material for x in series])
     bag, s, std = shift_bag(tmp_path, 'material_3', t_end=8.0, seed=21)      # held out of training
     n = len(s.t)
-    probe = ObserverProbe(rclpy_context)
+    probe = ObserverProbe(rclpy_context, outputs=False)
+    outputs = {name: f'/contact_estimator/{name}' for name in ('wrench', 'wrench_sigma', 'observer')}
+    rec = start('recorder_node', 'contact_recorder',
+                {'output': str(tmp_path / 'outputs'), 'topics': list(outputs.values()), 'discovery_period': 0.2,
+                 'progress_period': 0.5}, ros_env, tmp_path, 'outputs')
     est = start('estimator_node', 'contact_estimator',
                 {'model_path': str(ckpt), 'material': 'material_3', 'noise_delta': float(std[0]),
                  # the explicit descriptor of material_3: no damping c_n, the learned c_hat(e) is the prior
                  **{key: float(getattr(s.material, key)) for key in DESCRIPTOR_KEYS},
                  'noise_v': float(std[1]), 'expected_rate': 0.0, 'diagnostics_period': 0.5}, ros_env, tmp_path, 'obs')
     try:
-        probe.spin_until(probe.outputs_matched, 45, 'the estimator outputs')
+        for topic in outputs.values():
+            wait_for_text(rec, f'recording {topic}', 45)
+        probe.spin_until(probe.outputs_matched, 45, 'the estimator outputs')    # the writers' side too
         rep = start('replay_node', 'contact_replay', replay_params(bag, 'material_3', 4.0), ros_env, tmp_path, 'rep')
-        try:
-            probe.spin_until(lambda: len(probe.wrench) >= n and len(probe.observer) >= n, 60,
-                             f'{n} estimates ({len(probe.wrench)} so far)')
-        except pytest.fail.Exception as exc:     # say why: the nodes' own logs (seen once under load)
-            pytest.fail(f'{exc}\n--- estimator:\n{output_of(est)[-4000:]}\n--- replay:\n'
-                        f'{output_of(rep)[-4000:]}')
-        assert wait_exit(rep, 30) == 0 and 'timed out' not in output_of(rep), output_of(rep)
+        assert wait_exit(rep, 60) == 0 and 'timed out' not in output_of(rep), output_of(rep)
+        probe.spin_until(lambda: probe.diags and diag_values(probe.diags[-1])[2].get('estimated') == str(n),
+                         10, 'diagnostics counting every estimate')
+        wait_for_text(rec, f'recorded {3 * n} messages', 30)
         # a time-indexed checkpoint at run time: refused with the reason, the dynamics model stays
         result = probe.set_param('model_path', str(tiny_model))
         assert not result.successful and 'time-indexed ContactModel' in result.reason, result.reason
@@ -56,28 +66,34 @@ def test_live_observer_matches_the_offline_observer_on_an_unseen_push(ros_env, t
         # dynamics model stays
         result = probe.set_param('model_path', '')
         assert not result.successful and 'damping prior' in result.reason, result.reason
-        probe.spin_until(lambda: probe.diags and diag_values(probe.diags[-1])[2].get('estimated') == str(n),
-                         10, 'diagnostics counting every estimate')
         vals = diag_values(probe.diags[-1])[2]
         assert vals['method'] == 'dynamics' and vals['mode'] == 'observer' and vals['dropped'] == '0', vals
         assert est.poll() is None, output_of(est)
     finally:
         probe.close()
         rc = stop(est, signal.SIGINT)
+        rc_rec = stop(rec, signal.SIGINT)
     assert rc == 0 and 'Traceback' not in output_of(est), output_of(est)
+    assert rc_rec == 0, output_of(rec)
+    from geometry_msgs.msg import WrenchStamped
+    from rclpy.serialization import deserialize_message
+    from std_msgs.msg import Float64MultiArray
+    recorded = read_mcap_independent(tmp_path / 'outputs')
+    got = {name: [deserialize_message(b, Float64MultiArray if name == 'observer' else WrenchStamped)
+                  for b in recorded[topic][1]] for name, topic in outputs.items()}
 
     # exactly one estimate per input sample on every output, carrying its stamp
     stamps = DEFAULT_ONSET_NS + np.round(s.t * 1e9).astype(np.int64)
-    for name, msgs in (('wrench', probe.wrench), ('wrench_sigma', probe.sigma)):
+    for name, msgs in (('wrench', got['wrench']), ('wrench_sigma', got['wrench_sigma'])):
         assert len(msgs) == n and np.array_equal(stamps_of(msgs), stamps), name
-    arr = np.array([m.data for m in probe.observer])
+    arr = np.array([m.data for m in got['observer']])
     assert arr.shape == (n, len(OBSERVER_FIELDS))
-    assert probe.observer[0].layout.dim[0].label == ','.join(OBSERVER_FIELDS)
+    assert got['observer'][0].layout.dim[0].label == ','.join(OBSERVER_FIELDS)
     assert np.array_equal(arr[:, 0].astype(np.int64) * 10**9 + arr[:, 1].astype(np.int64), stamps)
 
     m = s.material
-    f_n = np.array([w.wrench.force.z for w in probe.wrench])
-    sd_n = np.array([w.wrench.force.z for w in probe.sigma])
+    f_n = np.array([w.wrench.force.z for w in got['wrench']])
+    sd_n = np.array([w.wrench.force.z for w in got['wrench_sigma']])
     off = _offline(model, s, std)
     truth = m.k * s.true_state[:, 0]
     live_mae, off_mae = np.mean(np.abs(f_n - truth)), np.mean(np.abs(off['f_n'] - truth))

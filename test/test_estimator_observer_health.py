@@ -33,7 +33,8 @@ def test_nis_warn_on_a_wrong_material_and_error_when_the_input_stops(ros_env, tm
         probe.spin_until(lambda: len(probe.wrench) >= 1, 45, 'the first estimate')
         first = len(probe.diags)
         # the right material for 9 s (~90 periods, 18 s of the stream)
-        probe.spin_until(lambda: len(probe.wrench) >= 100 * RATE * 9.0, 30, '9 s of estimates')
+        probe.spin_until(lambda: len(probe.wrench) >= 100 * RATE * 9.0, 30,
+                         lambda: f'9 s of estimates ({len(probe.wrench)} so far; {probe.dds_state()})')
         right = [lv for lv, _ in _levels(probe, first)]
         warned = [m for lv, m in _levels(probe, first) if lv == WARN]
         print(f'right material: WARN in {len(warned)} of {len(right)} periods {warned[:3]}')
