@@ -5,7 +5,7 @@ from contact_estimator.data.contact_bag import write_contact_bag
 from contact_estimator.data.series import ContactData
 from contact_estimator.physics.forcing import Forcing
 from contact_estimator.physics.pushes import Onset
-from node_helpers import Probe, diag_values
+from node_helpers import Probe
 from observer_helpers import stream
 
 SHIFT = Onset(Forcing(90.0, ((60.0, 0.45, 0.3), (35.0, 1.9, 1.0), (15.0, 2.8, 2.0))), 0.5)
@@ -29,28 +29,24 @@ class ObserverProbe(Probe):
 
     def __init__(self, context, outputs=True):
         super().__init__(context, prefix='/observer_probe', outputs=outputs)
+        self.sigma, self.observer = [], []
+        if not outputs:         # diagnostics and parameters only: another process reads the outputs
+            return
         from geometry_msgs.msg import WrenchStamped
         from rclpy.qos import QoSProfile, ReliabilityPolicy
         from std_msgs.msg import Float64MultiArray
         qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
-        self.sigma, self.observer = [], []
-        if not outputs:         # diagnostics and parameters only: another process reads the outputs
-            return
         self.node.create_subscription(WrenchStamped, f'{self.target}/wrench_sigma', self.sigma.append, qos)
         self.node.create_subscription(Float64MultiArray, f'{self.target}/observer', self.observer.append, qos)
 
     def outputs_matched(self) -> bool:
         """Matched on both sides: this probe's readers have each matched a writer, and the
-        estimator's diagnostics say that its writers have matched a subscriber. (The graph alone is
-        the reader's side; under load the writer matched seconds later and every estimate of a
-        short stream was lost before it did.)"""
+        estimator's diagnostics (the only node that publishes them) say that its writers have
+        matched a subscriber. The graph alone shows only the reader's side."""
         if not all(sub.get_publisher_count() for sub in self.node.subscriptions
                    if sub.topic_name.startswith(f'{self.target}/')):
             return False
-        mine = [d for d in self.diags if d.status and d.status[0].name.startswith(self.target.lstrip('/') + ':')]
-        if not mine:
-            return False
-        values = diag_values(mine[-1])[2]
+        values = self.last_diag()[2]
         return all(int(values.get(f'{name}_subscribers', 0)) >= 1 for name in ('wrench', 'wrench_sigma', 'observer'))
 
     def dds_state(self) -> str:
@@ -64,9 +60,6 @@ class ObserverProbe(Probe):
                 while left < 10_000 and sub.handle.take_message(sub.msg_type, False) is not None:
                     left += 1
             parts.append(f'{sub.topic_name}: {sub.get_publisher_count()} writer(s) matched, {left} sample(s) untaken')
-        mine = [d for d in self.diags if d.status and d.status[0].name.startswith(self.target.lstrip('/') + ':')]
-        if mine:
-            values = diag_values(mine[-1])[2]
-            parts.append('estimator writers matched: ' + ', '.join(
-                f'{k}={v}' for k, v in values.items() if k.endswith('_subscribers')))
+        parts.append('estimator writers matched: ' + ', '.join(
+            f'{k}={v}' for k, v in self.last_diag()[2].items() if k.endswith('_subscribers')))
         return '; '.join(parts)
