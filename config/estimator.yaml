@@ -29,7 +29,7 @@ contact_estimator:
     c_prior: 0.0                # prior damping [N s/m]; 0 = material table / learned c_hat(e)
     c_prior_std: 0.3            # prior 1 sigma of log(c / c_prior)
     damping_walk: 0.001         # random walk of log(c) [1/sqrt(s)] (0 = constant damping)
-    damping_walk_excitation: 3.0   # full walk from 3 noise stds of v up, in proportion below (0 = always)
+    damping_walk_excitation: 3.0   # full walk and damping update from 3 noise stds of v up, in proportion below (0 = always)
     nis_window: 1.0             # s: NIS chi-square window (model-mismatch WARN)
     nis_alpha: 0.001            # two-sided false-alarm probability of the band
     error_periods: 100.0        # observer: ERROR after this many expected periods without input

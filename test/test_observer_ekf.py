@@ -335,3 +335,62 @@ def test_a_staircase_keeps_f_t_better_when_the_walk_pauses_in_the_dwells():
         c_err[rw_excitation] = np.max(np.abs(out['c'][after] / s.material.c_n - 1))
     assert ft[3.0] < 0.7 * ft[0.0]
     assert max(c_err.values()) < 0.005
+
+
+@pytest.mark.parametrize('v,partial', [(0.0, False), (2e-4, False), (5e-4, True), (1e-3, False)])
+def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partial):
+    """ContactEKF.correct: the theta rows take the gain e K with e = min(1, (|v| - 3 sd(v)) /
+    v_excite) clipped at 0 (v noise 1e-4, v_excite 3e-4); mean and covariance equal the
+    sequential Joseph form (I - B K H) P (I - B K H)^T + B K R K^T B, B = diag(1, 1, 1, e, e),
+    in numpy."""
+    m = material('material_4')
+    pm = replace(ProcessModel.lugre(m, m.c_n), b2=500.0, n_params=2)
+    std = np.array([1e-5, 1e-4])
+    f = ContactEKF(pm, ('delta', 'v'), noise_std=std)
+    rng = np.random.default_rng(3)
+    A = np.array([1e-5, 3e-5, 1e-4, 0.3, 0.3])[:, None] * rng.normal(size=(5, 5))
+    P0 = A @ A.T + np.diag([1e-11, 1e-10, 1e-9, 0.01, 0.01])
+    x0 = np.array([1e-3, v, 2e-4, 0.1, -0.2])
+    f.x, f.P = x0.tolist(), P0.tolist()
+    f._t_since_reset = 1.0                     # past the start-up gate
+    y = np.array([1e-3 + 2e-5, v - 1.5e-4])
+    f.correct(y)
+    e = min(1.0, max(0.0, abs(v) - 3.0 * math.sqrt(P0[1, 1])) / 3e-4)
+    assert (0.0 < e < 1.0) == partial
+    B = np.diag([1.0, 1.0, 1.0, e, e])
+    x, P = x0.copy(), P0.copy()
+    for j, i in enumerate((0, 1)):             # sequential scalar updates, the oracle's own way
+        H = np.zeros((1, 5))
+        H[0, i] = 1.0
+        S = (H @ P @ H.T)[0, 0] + std[j] ** 2
+        K = B @ (P @ H.T / S)
+        x = x + (K * (y[j] - x[i])).ravel()
+        IKH = np.eye(5) - K @ H
+        P = IKH @ P @ IKH.T + K @ K.T * std[j] ** 2
+    np.testing.assert_allclose(f.x, x, rtol=1e-9, atol=1e-15)
+    np.testing.assert_allclose(np.array(f.P), P, rtol=1e-7, atol=1e-12 * np.abs(P).max())
+    if e == 0.0:
+        assert f.x[3:] == [0.1, -0.2] and np.allclose(np.array(f.P)[3:, 3:], P0[3:, 3:], rtol=1e-12)
+
+
+@pytest.mark.parametrize('excitation_update', [True, False])
+def test_measurement_noise_at_rest_leaves_the_damping_prior(excitation_update):
+    """Before contact (F = 0, true state 0, 1 s of noisy delta and v at 100 Hz, stiff material
+    with an effect) nothing is known about the damping. The partial update keeps theta's prior
+    (mean 0, sd 0.3) on every noise draw; the full update reads the noise as motion and narrows
+    it (measured: sd 0.10-0.26 on these 5 draws, theta up to 0.38)."""
+    m = material('outside_3')
+    pm = replace(ProcessModel.lugre(m, 0.5 * m.c_n), b2=3000.0, n_params=2)
+    std = np.array([1.4e-4, 3.5e-4])         # sigma 0.02 of a 130 N / 0.02 m/s stream
+    sds, thetas = [], []
+    for seed in range(5):
+        rng = np.random.default_rng(seed)
+        f = ContactEKF(pm, ('delta', 'v'), noise_std=std, excitation_update=excitation_update)
+        meas = rng.normal(size=(101, 2)) * std
+        run_filter(f, np.arange(101) * 0.01, np.zeros(101), np.column_stack([meas, np.zeros(101)]))
+        sds.append(math.sqrt(f.P[3][3]))
+        thetas.append(max(abs(a) for a in f.x[3:]))
+    if excitation_update:
+        assert min(sds) > 0.299 and max(thetas) < 0.005
+    else:
+        assert max(sds) < 0.27 and max(thetas) > 0.1

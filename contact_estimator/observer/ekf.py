@@ -25,8 +25,20 @@ Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
 - F_ext between samples: observer.force.ForceInterpolator (causal cubic with a kink fallback).
 Measurement: any subset of (delta, v, z), diagonal R (given, or adapted from post-fit
 residuals), as sequential scalar updates (exact for this linear H; the sum of the scalar
-normalised innovations is the joint NIS). Safeguards: |theta| <= log 20, a divergence guard
-(restart from the measurement, keeping theta), a Huber-type gate in the first 0.2 s after a reset.
+normalised innovations is the joint NIS). The theta rows take a partial (Schmidt) update scaled by
+the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of the predicted velocity beyond 3 sd
+of its own estimate (v_excite as for the random walk, ProcessNoise.excitation):
+x_theta += e K_theta nu, P_theta,theta -= e (2 - e) K_theta K_theta^T S, the rest in full. This
+is the Joseph-form covariance of the gain diag(1, 1, 1, e, ...) K, so P stays consistent for any
+e. A sample whose velocity is within the noise says nothing about the damping, but a linearised
+update reads the measured noise as motion: before contact (F = 0, v = 0) the full update had cut
+sd(theta1) from 0.30 to 0.10 with a theta1-theta2 correlation of -0.89 within 0.9 s, most of it
+in the first two samples after the reset, where v is one raw sample (the UKF: 0.16 and -0.47);
+the onset that followed drove the effect's scale to its bound (validation set,
+step00/outside_8/s0.02/quadratic: c 133 % off, F_n 0.20x raw; with the partial update 1.7 % and
+0.0023x). `excitation_update=False` gives the full update.
+Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement, keeping theta),
+a Huber-type gate in the first 0.2 s after a reset.
 """
 import math
 from operator import mul
@@ -76,7 +88,8 @@ class ContactEKF:
     def __init__(self, model: ProcessModel, channels: Sequence[str] = ('delta', 'v'),
                  noise_std=None, noise: Optional[ProcessNoise] = None, adaptive_R: bool = False,
                  tau_R: float = 2.0, theta0=0.0, force_interp: str = 'cubic',
-                 lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2):
+                 lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
+                 excitation_update: bool = True):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]
@@ -109,6 +122,7 @@ class ContactEKF:
         self.lam_h_max = float(lam_h_max)
         self.gate2 = None if gate is None else float(gate) ** 2
         self.gate_time = float(gate_time)
+        self.excitation_update = bool(excitation_update)
         self.resets = 0
         self.x = self.P = None
         self._t_since_reset = 0.0
@@ -327,6 +341,13 @@ class ContactEKF:
         Returns (NIS, channels used)."""
         x, P, n = self.x, self.P, self.n
         nis, used = 0.0, 0
+        # partial update of theta (module docstring): e on the mean, e (2 - e) on its covariance
+        # from the part of |v| beyond 3 sd of its estimate (after a reset v is one raw sample)
+        e = 1.0
+        if self.excitation_update:
+            e = ProcessNoise.excitation(max(0.0, abs(x[1]) - 3.0 * math.sqrt(max(P[1][1], 0.0))),
+                                        self.v_excite)
+        w_th = e * (2.0 - e)
         for j, i in enumerate(self.idx):
             yj = y[j]
             if yj is None or yj != yj:
@@ -344,9 +365,14 @@ class ContactEKF:
                 # out. The NIS reported is the raw one.
                 s = nu * nu / self.gate2
             K = [p / s for p in Pi]
-            for a in range(n):
+            for a in range(3):
                 x[a] += K[a] * nu
                 Pa, Ka = P[a], K[a]
+                for c in range(a, n):
+                    Pa[c] = P[c][a] = Pa[c] - Ka * Pi[c]
+            for a in range(3, n):
+                x[a] += e * K[a] * nu
+                Pa, Ka = P[a], w_th * K[a]
                 for c in range(a, n):
                     Pa[c] = P[c][a] = Pa[c] - Ka * Pi[c]
             for a in range(3, n):

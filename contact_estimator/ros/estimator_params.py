@@ -55,8 +55,9 @@ PARAMS = [
     Param('damping_walk', 0.001, 'float',
           'observer: random walk of log(c) [1/sqrt(s)]: how fast the damping may drift (0 = constant)'),
     Param('damping_walk_excitation', 3.0, 'float',
-          'observer: the walk runs at full rate from this many noise stds of v, in proportion below '
-          '(no drift where the stream says nothing about the damping; 0 = always full rate)'),
+          'observer: the walk and the damping\'s measurement update run at full rate from this many '
+          'noise stds of v (the update: of v beyond 3 sd of its estimate), in proportion below (no '
+          'drift and no learning where the stream says nothing about the damping; 0 = always full)'),
     Param('nis_window', 1.0, 'float', 'observer: NIS consistency window [s] (model-mismatch WARN)'),
     Param('nis_alpha', 1e-3, 'float', 'observer: two-sided false-alarm probability of the NIS chi-square band'),
     Param('error_periods', 100.0, 'float',
