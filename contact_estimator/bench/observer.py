@@ -2,7 +2,8 @@
 
 - update cost: microseconds per ContactEKF.update (python floats, one thread) for the classical
   LuGre EKF, the learned EKF with one adapted parameter and with two (a learned effect: nonlinear
-  damping and residual), and the UKF, at 100 Hz and 1 kHz, on the stiffest table material
+  damping and residual; also with the damping's full measurement update, for the partial update's
+  cost as a ratio in the same run), and the UKF, at 100 Hz and 1 kHz, on the stiffest table material
   (material_5: the most RK4 substeps) and the softest (material_1); median and minimum of 5 runs.
   Baseline in the same run: the same loop over a trivial estimator (raw k * delta_meas), so the
   ratio shows the cost beyond the loop itself. Goal (issue #10, node items): <= 50 us per sample
@@ -88,6 +89,10 @@ def update_cost(quick: bool) -> dict:
             makers = {'raw_baseline': lambda: _Raw(m.k),
                       'ekf_lugre': lambda: ContactEKF(ProcessModel.lugre(m, 1.3 * m.c_n), noise_std=std[:2]),
                       'ekf_learned_effect': lambda: ContactEKF(effect, noise_std=std[:2]),
+                      # the same with the damping's full measurement update (the cost of the
+                      # partial update: ratio of the two in the same run)
+                      'ekf_learned_effect_full_update': lambda: ContactEKF(effect, noise_std=std[:2],
+                                                                           excitation_update=False),
                       'ukf_lugre': lambda: ContactUKF(ProcessModel.lugre(m, 1.3 * m.c_n), noise_std=std[:2])}
             row = {}
             for key, make in makers.items():
@@ -96,6 +101,8 @@ def update_cost(quick: bool) -> dict:
             base = row['raw_baseline']['median_us']
             for key in makers:
                 row[key]['ratio_vs_raw_loop'] = round(row[key]['median_us'] / base, 1)
+            row['partial_vs_full_update'] = round(row['ekf_learned_effect']['median_us']
+                                                  / row['ekf_learned_effect_full_update']['median_us'], 3)
             row['goal_us'] = GOAL_US
             row['goal_met'] = bool(row['ekf_learned_effect']['median_us'] <= GOAL_US
                                    and row['ekf_lugre']['median_us'] <= GOAL_US)
