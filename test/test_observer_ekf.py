@@ -198,7 +198,7 @@ def test_process_noise_tied_to_the_measurement_noise():
     assert ProcessNoise(q_force=2.0).densities(pm, 1e-5)[0] == 2.0
 
 
-def test_unrolled_covariance_equals_the_generic_one():
+def test_unrolled_covariance_equals_the_matrix_product():
     m = material('material_4')
     for n_params in (1, 2):
         pm = ProcessModel(m.k, m.sigma0, m.mu, m.v_s, m.c_n, b2=30.0, n_params=n_params)
@@ -209,10 +209,15 @@ def test_unrolled_covariance_equals_the_generic_one():
         f.P = (A @ A.T * 1e-4).tolist()
         P0 = [row[:] for row in f.P]
         f.predict(0.01, 380.0, 400.0, 391.0)
-        fast = np.array(f.P)
-        f.P = P0
-        f._propagate_cov_generic(0.01)
-        np.testing.assert_allclose(fast, np.array(f.P), rtol=1e-12, atol=1e-18)
+        n, dt = 3 + n_params, 0.01
+        Phi = np.eye(n)
+        Phi[:3] = np.array(f.phi)              # the step's Jacobian rows; theta rows identity
+        Q = np.zeros((n, n))
+        Q[:2, :2] = f.qa * np.array([[dt ** 3 / 3.0, dt * dt / 2.0], [dt * dt / 2.0, dt]])
+        Q[2, 2] = f.qz * dt
+        Q[3:, 3:] = np.eye(n_params) * f._qth_step * dt
+        np.testing.assert_allclose(np.array(f.P), Phi @ np.array(P0) @ Phi.T + Q, rtol=1e-10,
+                                   atol=1e-18)
 
 
 def test_substeps_follow_the_stiffening_of_nonlinear_damping():

@@ -41,41 +41,18 @@ Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement,
 a Huber-type gate in the first 0.2 s after a reset.
 """
 import math
-from operator import mul
 from typing import Optional, Sequence
 
 import numpy as np
 
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
-from contact_estimator.observer.force import ForceInterpolator, z_step
+from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
 from contact_estimator.observer.process import ProcessModel, ProcessNoise
 
 CHANNELS = ('delta', 'v', 'z')
 MAX_SUB = 256
 THETA_MAX = math.log(20.0)
 __all__ = ['CHANNELS', 'ESTIMATE_FIELDS', 'ContactEKF', 'Estimate', 'run_filter']
-
-
-def _dot(a, b) -> float:
-    return sum(map(mul, a, b))
-
-
-def _z_split(z: float, v0: float, v1: float, vbar: float, h: float, v_s: float) -> float:
-    """z over a substep in which v changes sign: v(u) = v0 + B u + C u^2 (u = s/h) through v0, v1
-    with the substep's RK4 mean vbar; the exact z step on each side of the crossing."""
-    C = 3.0 * (v0 + v1) - 6.0 * vbar
-    B = v1 - v0 - C
-    if abs(C) < 1e-12 * (abs(B) + abs(v0)):
-        u = -v0 / B
-    else:
-        disc = max(B * B - 4.0 * C * v0, 0.0)
-        q = -0.5 * (B + math.copysign(math.sqrt(disc), B))
-        roots = [r for r in ((q / C) if C else 2.0, (v0 / q) if q else 2.0) if 0.0 < r < 1.0]
-        u = min(roots) if roots else -v0 / (v1 - v0)
-    tau = u * h
-    d1 = h * u * (v0 + u * (0.5 * B + u * C / 3.0))
-    z1 = z_step(z, d1 / tau, tau, v_s)[0] if tau > 0 else z
-    return z_step(z1, (vbar * h - d1) / (h - tau), h - tau, v_s)[0] if tau < h else z1
 
 
 class ContactEKF:
@@ -217,11 +194,11 @@ class ContactEKF:
         vs = self.model.v_s
         # z: the exact step for constant v at the substep's RK4 mean velocity (d_new - d) / h
         # (4th order in the displacement; the trapezoid (v + v_new) / 2 left the open-loop z 3 %
-        # of v_s off after a step, 0.07 % now); split where v changes sign (_z_split)
+        # of v_s off after a step, 0.07 % now); split where v changes sign (force.z_split)
         vbar = (d_new - d) / h
         z_new, ez, dzv = z_step(z, vbar, h, vs)
         if v * v_new < 0.0:
-            z_new = _z_split(z, v, v_new, vbar, h, vs)
+            z_new = z_split(z, v, v_new, vbar, h, vs)
         hz = dzv / h
         return d_new, v_new, z_new, (
             ed_d, ed_v, ed_a, ed_b, ev_d, ev_v, ev_a, ev_b, ez * dz_d + hz * (ed_d - dd_d),
@@ -272,30 +249,11 @@ class ContactEKF:
         self._propagate_cov(dt)
 
     def _propagate_cov(self, dt: float):
-        """P <- Phi P Phi^T + Q for Phi = identity on the theta rows (one pass per non-trivial row)."""
+        """P <- Phi P Phi^T + Q for Phi = identity on the theta rows, unrolled per parameter count
+        (test_observer_ekf checks both against the matrix product in numpy)."""
         if self.n == 4:
             return self._propagate_cov4(dt)
         return self._propagate_cov5(dt)
-
-    def _propagate_cov_generic(self, dt: float):
-        """The same for any number of parameters (the reference of the unrolled versions)."""
-        P, n, rows = self.P, self.n, self.phi
-        T = [[_dot(r, P[j]) for j in range(n)] for r in rows]      # P symmetric: column j = row j
-        Pn = [row[:] for row in P]
-        for i in range(3):
-            for j in range(i, 3):
-                Pn[i][j] = Pn[j][i] = _dot(T[i], rows[j])
-            for j in range(3, n):
-                Pn[i][j] = Pn[j][i] = T[i][j]
-        qa = self.qa
-        Pn[0][0] += qa * dt ** 3 / 3.0
-        Pn[0][1] += qa * dt * dt / 2.0
-        Pn[1][0] = Pn[0][1]
-        Pn[1][1] += qa * dt
-        Pn[2][2] += self.qz * dt
-        for j in range(3, n):
-            Pn[j][j] += self._qth_step * dt
-        self.P = Pn
 
     def _propagate_cov4(self, dt: float):
         """`_propagate_cov` unrolled for one parameter (the hot path: ~2x faster)."""

@@ -1,5 +1,5 @@
 """Pieces of the observer's discretisation: the causal reconstruction of F_ext between two force
-samples and the exact z step (python floats)."""
+samples and the exact z step, also across a sign change of v (python floats)."""
 import math
 
 
@@ -13,6 +13,24 @@ def z_step(z0: float, v: float, h: float, v_s: float):
         e, phi = math.exp(-x), -math.expm1(-x) / x
     sv = 1.0 if v > 0 else (-1.0 if v < 0 else 0.0)
     return z0 * e + v * h * phi, e, h * e * (1.0 - z0 * sv / v_s)
+
+
+def z_split(z: float, v0: float, v1: float, vbar: float, h: float, v_s: float) -> float:
+    """z over a substep in which v changes sign: v(u) = v0 + B u + C u^2 (u = s/h) through v0, v1
+    with the substep's RK4 mean vbar; the exact z step on each side of the crossing."""
+    C = 3.0 * (v0 + v1) - 6.0 * vbar
+    B = v1 - v0 - C
+    if abs(C) < 1e-12 * (abs(B) + abs(v0)):
+        u = -v0 / B
+    else:
+        disc = max(B * B - 4.0 * C * v0, 0.0)
+        q = -0.5 * (B + math.copysign(math.sqrt(disc), B))
+        roots = [r for r in ((q / C) if C else 2.0, (v0 / q) if q else 2.0) if 0.0 < r < 1.0]
+        u = min(roots) if roots else -v0 / (v1 - v0)
+    tau = u * h
+    d1 = h * u * (v0 + u * (0.5 * B + u * C / 3.0))
+    z1 = z_step(z, d1 / tau, tau, v_s)[0] if tau > 0 else z
+    return z_step(z1, (vbar * h - d1) / (h - tau), h - tau, v_s)[0] if tau < h else z1
 
 
 FORCE_INTERP = ('cubic', 'quadratic', 'linear')
