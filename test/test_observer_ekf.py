@@ -342,16 +342,19 @@ def test_a_staircase_keeps_f_t_better_when_the_walk_pauses_in_the_dwells():
     assert max(c_err.values()) < 0.005
 
 
+@pytest.mark.parametrize('adaptive_R', [False, True])
 @pytest.mark.parametrize('v,partial', [(0.0, False), (2e-4, False), (5e-4, True), (1e-3, False)])
-def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partial):
+def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partial, adaptive_R):
     """ContactEKF.correct: the theta rows take the gain e K with e = min(1, (|v| - 3 sd(v)) /
     v_excite) clipped at 0 (v noise 1e-4, v_excite 3e-4); mean and covariance equal the
     sequential Joseph form (I - B K H) P (I - B K H)^T + B K R K^T B, B = diag(1, 1, 1, e, e),
-    in numpy."""
+    in numpy. With adaptive R too (R adapts after each channel's update: the same x and P; the
+    adaptation once overwrote e with the delta residual, and the node, whose noise defaults to
+    adaptive, then hardly learned the damping)."""
     m = material('material_4')
     pm = replace(ProcessModel.lugre(m, m.c_n), b2=500.0, n_params=2)
     std = np.array([1e-5, 1e-4])
-    f = ContactEKF(pm, ('delta', 'v'), noise_std=std)
+    f = ContactEKF(pm, ('delta', 'v'), noise_std=std, adaptive_R=adaptive_R)
     rng = np.random.default_rng(3)
     A = np.array([1e-5, 3e-5, 1e-4, 0.3, 0.3])[:, None] * rng.normal(size=(5, 5))
     P0 = A @ A.T + np.diag([1e-11, 1e-10, 1e-9, 0.01, 0.01])
@@ -359,7 +362,7 @@ def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partia
     f.x, f.P = x0.tolist(), P0.tolist()
     f._t_since_reset = 1.0                     # past the start-up gate
     y = np.array([1e-3 + 2e-5, v - 1.5e-4])
-    f.correct(y)
+    f.correct(y, 0.01)
     e = min(1.0, max(0.0, abs(v) - 3.0 * math.sqrt(P0[1, 1])) / 3e-4)
     assert (0.0 < e < 1.0) == partial
     B = np.diag([1.0, 1.0, 1.0, e, e])

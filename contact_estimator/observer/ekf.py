@@ -336,9 +336,9 @@ class ContactEKF:
             for a in range(3, n):
                 x[a] = max(-THETA_MAX, min(THETA_MAX, x[a]))
             if self.adaptive_R and dt > 0.0:
-                e = yj - x[i]
+                res = yj - x[i]        # post-fit residual (not `e`: the excitation above)
                 beta = min(1.0, dt / self.tau_R)
-                self.R[j] = (1.0 - beta) * self.R[j] + beta * (e * e + P[i][i])
+                self.R[j] = (1.0 - beta) * self.R[j] + beta * (res * res + P[i][i])
         return nis, used
 
     # --- outputs ---------------------------------------------------------------------------
