@@ -48,18 +48,3 @@ class ObserverProbe(Probe):
             return False
         values = self.last_diag()[2]
         return all(int(values.get(f'{name}_subscribers', 0)) >= 1 for name in ('wrench', 'wrench_sigma', 'observer'))
-
-    def dds_state(self) -> str:
-        """Where the estimates stopped, for a failure message: per subscription of this probe, the
-        writers it has matched and the samples still in its reader (taken here, past the executor),
-        and the writers' matches the estimator last reported."""
-        parts = []
-        for sub in self.node.subscriptions:
-            left = 0
-            with sub.handle:
-                while left < 10_000 and sub.handle.take_message(sub.msg_type, False) is not None:
-                    left += 1
-            parts.append(f'{sub.topic_name}: {sub.get_publisher_count()} writer(s) matched, {left} sample(s) untaken')
-        parts.append('estimator writers matched: ' + ', '.join(
-            f'{k}={v}' for k, v in self.last_diag()[2].items() if k.endswith('_subscribers')))
-        return '; '.join(parts)
