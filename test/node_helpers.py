@@ -142,6 +142,22 @@ def diag_values(arr):
     return level, status.message, {kv.key: kv.value for kv in status.values}
 
 
+def output_qos():
+    """Reliable, keep last OUTPUT_DEPTH: what a probe subscribes the estimator's outputs with.
+
+    A reliable KEEP_LAST reader silently drops its oldest untaken sample once `depth` are waiting
+    (no message_lost event: that one counts samples the writer gave up, not the reader's own
+    history). The probe's single-threaded executor takes them one callback at a time, so during a
+    burst (the replay at rate 4: 400 estimates/s on each output) the backlog grows to hundreds of
+    samples; with depth 100 the ~/wrench reader lost 30-130 of 801 in 4 of 10 runs here while the
+    depth-1000 readers of the same estimator got all. The depth must hold a whole stream."""
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    return QoSProfile(depth=OUTPUT_DEPTH, reliability=ReliabilityPolicy.RELIABLE)
+
+
+OUTPUT_DEPTH = 10000          # as the recorder's default qos_depth
+
+
 class Probe:
     """In-process test node: publishes raw input, collects outputs, calls parameter services."""
 
@@ -164,7 +180,7 @@ class Probe:
                        durability=DurabilityPolicy.TRANSIENT_LOCAL))
         self.wrench, self.diags = [], []
         if outputs:
-            self.node.create_subscription(WrenchStamped, f'{node}/wrench', self.wrench.append, qos)
+            self.node.create_subscription(WrenchStamped, f'{node}/wrench', self.wrench.append, output_qos())
         self.node.create_subscription(DiagnosticArray, '/diagnostics', self.diags.append, 100)
 
     def spin_until(self, cond, timeout, what):
@@ -227,7 +243,8 @@ class Probe:
 
     def diag_with(self, cond, timeout, what):
         """Spin until a diagnostics message of the estimator satisfies cond(level, message, values)."""
-        self.spin_until(lambda: self.diags and cond(*self.last_diag()), timeout, f'{what}; last {self.last_diag()}')
+        self.spin_until(lambda: self.diags and cond(*self.last_diag()), timeout,
+                        lambda: f'{what}; last {self.last_diag()}')
         return self.last_diag()
 
     def last_diag(self):

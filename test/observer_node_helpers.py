@@ -5,7 +5,7 @@ from contact_estimator.data.contact_bag import write_contact_bag
 from contact_estimator.data.series import ContactData
 from contact_estimator.physics.forcing import Forcing
 from contact_estimator.physics.pushes import Onset
-from node_helpers import Probe
+from node_helpers import Probe, output_qos
 from observer_helpers import stream
 
 SHIFT = Onset(Forcing(90.0, ((60.0, 0.45, 0.3), (35.0, 1.9, 1.0), (15.0, 2.8, 2.0))), 0.5)
@@ -33,9 +33,8 @@ class ObserverProbe(Probe):
         if not outputs:         # diagnostics and parameters only: another process reads the outputs
             return
         from geometry_msgs.msg import WrenchStamped
-        from rclpy.qos import QoSProfile, ReliabilityPolicy
         from std_msgs.msg import Float64MultiArray
-        qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
+        qos = output_qos()
         self.node.create_subscription(WrenchStamped, f'{self.target}/wrench_sigma', self.sigma.append, qos)
         self.node.create_subscription(Float64MultiArray, f'{self.target}/observer', self.observer.append, qos)
 

@@ -45,7 +45,7 @@ def test_replay_estimator_recorder_pipeline(ros_env, tmp_path, tiny_model, rclpy
         # The last estimates and a diagnostics message that counts them all, once the input stopped
         # for longer than stale_periods / expected_rate (0.5 s): STALE.
         probe.spin_until(lambda: probe.last_diag()[2].get('estimated') == '201' and probe.last_diag()[0] == 3,
-                         30, f'STALE diagnostics with 201 estimates; last {probe.last_diag()}')
+                         30, lambda: f'STALE diagnostics with 201 estimates; last {probe.last_diag()}')
         assert est.poll() is None, output_of(est)
         assert stop(est, signal.SIGINT) == 0, output_of(est)
     finally:
@@ -191,7 +191,7 @@ def test_bad_input_missing_checkpoint_and_runtime_changes(ros_env, tmp_path, tin
                 'dropped_wrong_frame': '1', 'dropped_malformed': '1', 'descriptors_unknown_material': '1',
                 'dropped_out_of_range': '3', 'estimated': '3', 'dropped_no_model': '2', 'received': '14'}
         probe.spin_until(lambda: all(probe.last_diag()[2].get(k) == v for k, v in want.items()), 20,
-                         f'diagnostic counts {want}; last {probe.last_diag()}')
+                         lambda: f'diagnostic counts {want}; last {probe.last_diag()}')
         assert [stamps_of([w])[0] - t0 for w in probe.wrench] == [0, 10 * ms, 40 * ms]
         # The running state error saw only the valid samples: finite, of the size of the model error.
         rms = [float(probe.last_diag()[2][f'state_rms_error_{n}']) for n in ('delta', 'v', 'z')]

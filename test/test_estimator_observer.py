@@ -6,11 +6,12 @@ offline observer on the same stream; a time-indexed checkpoint set at run time i
 so is the classical model (model_path '') while an explicit descriptor without c_prior is in use.
 
 The outputs are collected by the project's recorder node (its own process, as `ros2 bag record`
-would) and read back with the mcap library. (An in-process rclpy probe as the only subscriber
-received 0 of 801 estimates in about 2 runs of 5 on this loaded 2-core machine, with both the
-probe's readers and the estimator's writers matched and the estimator's diagnostics delivered; a
-recorder process got all 801 in every run. Not understood; the probe still reads the diagnostics
-and sets parameters.)
+would) and read back with the mcap library; the probe reads the diagnostics and sets parameters.
+(The in-process probe that read the outputs here before lost part of ~/wrench in about 2 runs of 5:
+its ~/wrench reader was KEEP_LAST depth 100, and its single-threaded executor falls hundreds of
+samples behind the 400/s burst, so the reader dropped its oldest untaken samples, silently; the
+"0 of 801" its failures reported was an f-string evaluated before the wait. The probe now
+subscribes outputs with node_helpers.output_qos, deep enough for a whole stream.)
 
 Oracles: observer.run_filter (the offline observer) with the same process model on the bag's
 arrays, the ground truth k delta of the stream, raw k delta_meas. Every wait is bounded."""

@@ -4,8 +4,7 @@ told material_1 (at run time) WARN with the NIS rule within 1 s; the input stops
 
 Oracle: the documented rules (ros/health.py) and the chi-square band of the normalised innovation
 squared (observer/nis.py). Every wait is bounded. The probe reads diagnostics only (progress from
-their `estimated` count): an in-process reader of the outputs as their only subscriber lost whole
-streams (test_estimator_observer.py), and this test is about the diagnostics."""
+their `estimated` count): this test is about the diagnostics."""
 import signal
 import time
 
