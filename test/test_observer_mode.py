@@ -164,3 +164,25 @@ def test_the_damping_walk_parameters_reach_the_filter():
     for name in ('damping_walk', 'damping_walk_excitation'):
         with pytest.raises(ValueError, match=f'parameter {name} out of range'):
             observer_settings(dict(p, **{name: -1.0}))
+
+
+def test_the_noise_estimator_parameters_reach_the_filter():
+    """noise_estimator / noise_warmup (node parameters) reach the EKF when its noise is estimated
+    (noise_* 0, the default); the warm-up runs once (it is 0 after it); bad values are refused
+    naming the parameter."""
+    from contact_estimator.ros.estimator_params import PARAM_BY_NAME, observer_settings
+    s, _ = stream('material_3', forcing=SHIFT, t_end=1.0, seed=7)
+    p = {q.name: q.default for q in PARAM_BY_NAME.values()}
+    runs = {}
+    for estimator, warmup in (('innovation', 30), ('innovation', 0), ('residual', 0)):
+        mode = ObserverMode(ClassicalPrior(), observer_settings(dict(p, noise_estimator=estimator,
+                                                                     noise_warmup=warmup)))
+        runs[(estimator, warmup)] = [e.obs.f_t for e in _feed(mode, s, 'state_first')]
+        f = mode.filter
+        assert f.adaptive_R and f.adapter.innovation == (estimator == 'innovation')
+        assert f.warmup == 0 and f.adapter.n == [len(s.t) - 1] * 2     # the rerun adapts nothing
+    assert runs[('innovation', 30)] != runs[('innovation', 0)] != runs[('residual', 0)]
+    with pytest.raises(ValueError, match='parameter noise_estimator must be one of'):
+        observer_settings(dict(p, noise_estimator='kalman'))
+    with pytest.raises(ValueError, match='parameter noise_warmup out of range'):
+        observer_settings(dict(p, noise_warmup=-1))

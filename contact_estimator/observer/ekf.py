@@ -23,8 +23,8 @@ Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
   linear RK4 and z step, carried along with the mean; a frozen-Jacobian exp(A dt) left c 2-14 %
   off on stiff materials in the prototype); Q from observer.process.ProcessNoise;
 - F_ext between samples: observer.force.ForceInterpolator (causal cubic with a kink fallback).
-Measurement: any subset of (delta, v, z), diagonal R (given, or adapted from post-fit
-residuals), as sequential scalar updates (exact for this linear H; the sum of the scalar
+Measurement: any subset of (delta, v, z), diagonal R (given, or adapted online:
+observer.adaptive_noise), as sequential scalar updates (exact for this linear H; the sum of the scalar
 normalised innovations is the joint NIS). The theta rows take a partial (Schmidt) update scaled by
 the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of the predicted velocity beyond 3 sd
 of its own estimate (v_excite as for the random walk, ProcessNoise.excitation):
@@ -45,6 +45,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from contact_estimator.observer.adaptive_noise import NoiseAdapter, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
 from contact_estimator.observer.process import ProcessModel, ProcessNoise
@@ -66,7 +67,8 @@ class ContactEKF:
                  noise_std=None, noise: Optional[ProcessNoise] = None, adaptive_R: bool = False,
                  tau_R: float = 2.0, theta0=0.0, force_interp: str = 'cubic',
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
-                 excitation_update: bool = True):
+                 excitation_update: bool = True, noise_estimator: str = 'innovation',
+                 warmup: int = 30):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]
@@ -80,14 +82,14 @@ class ContactEKF:
         noise_std = [float(s) for s in noise_std]
         if len(noise_std) != len(self.channels) or not all(s > 0 and math.isfinite(s) for s in noise_std):
             raise ValueError('noise_std must give one finite value > 0 per measured channel')
-        self.R = [s * s for s in noise_std]
-        self.noise = noise or ProcessNoise()
         self.adaptive_R, self.tau_R = bool(adaptive_R), float(tau_R)
-        r_delta = noise_std[self.channels.index('delta')] if 'delta' in self.channels \
-            else 1e-3 * model.f_ref / model.k
-        r_v = noise_std[self.channels.index('v')] if 'v' in self.channels else None
-        self.qa, self.qz, self.qth = self.noise.densities(model, r_delta, r_v)
-        self.v_excite, self._qth_step = self.noise.excitation_speed(r_delta, r_v), self.qth
+        self.adapter = NoiseAdapter([s * s for s in noise_std], tau_R, noise_estimator)
+        self.R = self.adapter.R                  # the adapter updates it in place
+        self.warmup = int(warmup) if self.adaptive_R else 0
+        self._warm = []                          # (dt, f_prev, f_now, y) since the last reset
+        self._warm_theta = None
+        self.noise = noise or ProcessNoise()
+        self.tie_process_noise()
         self.p = model.n_params
         self.n = 3 + self.p
         th0 = [float(theta0)] * self.p if np.ndim(theta0) == 0 else [float(a) for a in theta0]
@@ -105,6 +107,14 @@ class ContactEKF:
         self._t_since_reset = 0.0
 
     # --- initialisation --------------------------------------------------------------------
+    def tie_process_noise(self):
+        """Q and v_excite from the current R (ProcessNoise ties them to the measurement noise)."""
+        ch, m = self.channels, self.model
+        r_delta = math.sqrt(self.R[ch.index('delta')]) if 'delta' in ch else 1e-3 * m.f_ref / m.k
+        r_v = math.sqrt(self.R[ch.index('v')]) if 'v' in ch else None
+        self.qa, self.qz, self.qth = self.noise.densities(m, r_delta, r_v)
+        self.v_excite, self._qth_step = self.noise.excitation_speed(r_delta, r_v), self.qth
+
     def prior_variances(self):
         m = self.model
         var = [(m.f_ref / m.k) ** 2, (m.f_ref / math.sqrt(m.k * m.mass)) ** 2, m.v_s ** 2,
@@ -130,6 +140,8 @@ class ContactEKF:
         self.P = [[var[i] if i == j else 0.0 for j in range(self.n)] for i in range(self.n)]
         self._force.reset()
         self._t_since_reset = 0.0
+        if self.warmup > 0:                  # the warm-up (adaptive_noise) restarts here
+            self._warm = [(None, None, None, list(y))] if y is not None and x0 is None else []
 
     # --- time update -----------------------------------------------------------------------
     def _rho(self):
@@ -336,9 +348,7 @@ class ContactEKF:
             for a in range(3, n):
                 x[a] = max(-THETA_MAX, min(THETA_MAX, x[a]))
             if self.adaptive_R and dt > 0.0:
-                res = yj - x[i]        # post-fit residual (not `e`: the excitation above)
-                beta = min(1.0, dt / self.tau_R)
-                self.R[j] = (1.0 - beta) * self.R[j] + beta * (res * res + P[i][i])
+                self.adapter.update(j, dt, nu, Pi[i], yj - x[i], P[i][i])
         return nis, used
 
     # --- outputs ---------------------------------------------------------------------------
@@ -369,6 +379,10 @@ class ContactEKF:
         if not (dt > 0.0 and math.isfinite(dt) and math.isfinite(f_prev) and math.isfinite(f_now)):
             raise ValueError(f'ContactEKF.update: dt must be finite and > 0 and the forces finite, '
                              f'got dt={dt!r}, f_prev={f_prev!r}, f_now={f_now!r}')
+        if self.warmup > 0 and self._warm:
+            if len(self._warm) == 1:         # theta as the caller left it after the reset
+                self._warm_theta = list(self.x[3:])
+            self._warm.append((dt, f_prev, f_now, list(y)))
         fm = self._force.mid(dt, f_prev, f_now)
         self._t_since_reset += dt
         self.predict(dt, f_prev, f_now, fm)
@@ -380,4 +394,6 @@ class ContactEKF:
             self.resets += 1
             return self.outputs(math.inf, len(self.idx))
         nis, n = self.correct(y, dt)
+        if self.warmup > 0 and len(self._warm) > self.warmup:
+            return rerun_warmup(self)
         return self.outputs(nis, n)

@@ -195,3 +195,25 @@ class ProcessNoise:
             if r_v is not None:
                 qf = min(qf, (self.kappa_f * model.mass * r_v / self.dt_nom) ** 2 * self.dt_nom)
         return qf / model.mass ** 2, (self.kappa_z * model.v_s) ** 2, self.rw_theta ** 2
+
+
+# Start guesses of the measurement noise for adaptive R, as shares of each channel's scale
+# (f_ref / k, f_ref / sqrt(k m), v_s). Chosen on the validation set (config/observer_val.yaml, the
+# learned observer; 2026-12-24): an underestimate of the delta noise is what hurts. At 0.1 % (the
+# guess 0.04-0.11x the true delta noise there) the filter followed the delta noise at rest, its
+# velocity differentiated it and the unmeasured bristle state integrated that, which z forgets only
+# with motion: F_t <= 0.3x raw on 22 of the 36 step streams (34 with the noise given). The delta
+# guess at 1 %, 3 % and 10 % gave 30, 34 and 34 (damping within 2 %: 34 of 36 each, as with the
+# noise given; residual estimator, no warm-up): an overestimate is harmless, since v and the model
+# carry delta until the innovations bring R down. The v guess stays at 0.1 % (0.17-94x the true
+# noise there): an overestimate makes v follow the model's still uncertain damping and z integrates
+# that (every channel at 1 %: F_t 26 of 36; at 10 %: 0); an underestimate is what the EKF's
+# warm-up rerun repairs (observer.adaptive_noise).
+NOISE_GUESS_SHARE = {'delta': 0.03, 'v': 1e-3, 'z': 1e-3}
+
+
+def initial_noise_guess(model: ProcessModel, channels) -> list:
+    """Start guess of the 1 sigma of each measured channel for adaptive R (NOISE_GUESS_SHARE)."""
+    scale = {'delta': model.f_ref / model.k, 'v': model.f_ref / math.sqrt(model.k * model.mass),
+             'z': model.v_s}
+    return [NOISE_GUESS_SHARE[c] * scale[c] for c in channels]

@@ -49,6 +49,12 @@ PARAMS = [
     Param('noise_delta', 0.0, 'float', 'observer: sensor 1 sigma of delta [m] (0 = estimated from the innovations)'),
     Param('noise_v', 0.0, 'float', 'observer: sensor 1 sigma of v [m/s] (0 = estimated)'),
     Param('noise_z', 0.0, 'float', 'observer: sensor 1 sigma of z [m] (0 = estimated; used if z is a channel)'),
+    Param('noise_estimator', 'innovation', 'str',
+          'observer: how an estimated noise is learned: innovation (E[nu^2] - predicted variance) or '
+          'residual (post-fit residual^2 + posterior variance)'),
+    Param('noise_warmup', 30, 'int',
+          'observer: with an estimated noise, filter the first this many samples once more with the '
+          'noise learned from them (an underestimated noise at the start leaves z off at rest; 0 = off)'),
     Param('c_prior', 0.0, 'float',
           'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
     Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
@@ -135,4 +141,5 @@ def observer_settings(p: dict) -> ObserverSettings:
         else math.inf
     return ObserverSettings(tuple(p['observer_channels']), {c: p[f'noise_{c}'] for c in ('delta', 'v', 'z')},
                             p['c_prior'], p['c_prior_std'], p['nis_window'], p['nis_alpha'], restart,
-                            p['damping_walk'], p['damping_walk_excitation'])
+                            p['damping_walk'], p['damping_walk_excitation'], p['noise_estimator'],
+                            p['noise_warmup'])

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Optional
 
-from contact_estimator.physics.lugre import CONE_EPSILON, F_REF
+from contact_estimator.physics.lugre import CONE_EPSILON
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
 
 # Layout of the ~/observer std_msgs/Float64MultiArray (one message per estimate; README).
@@ -175,6 +175,8 @@ class ObserverSettings:
     restart_after_s: float = 1.0
     damping_walk: float = 0.001               # observer.process.ProcessNoise.rw_theta
     damping_walk_excitation: float = 3.0      # ProcessNoise.rw_excitation
+    noise_estimator: str = 'innovation'       # observer.adaptive_noise.ESTIMATORS
+    noise_warmup: int = 30                    # ContactEKF warmup (adaptive noise only)
 
     def __post_init__(self):
         ch = tuple(self.channels)
@@ -188,6 +190,12 @@ class ObserverSettings:
                   ('nis_window', self.nis_window > 0), ('nis_alpha', 0 < self.nis_alpha < 1),
                   ('damping_walk', self.damping_walk >= 0),
                   ('damping_walk_excitation', self.damping_walk_excitation >= 0))
+        from contact_estimator.observer.adaptive_noise import ESTIMATORS
+        if self.noise_estimator not in ESTIMATORS:
+            raise ValueError(f'parameter noise_estimator must be one of {list(ESTIMATORS)}, '
+                             f'got {self.noise_estimator!r}')
+        if not (isinstance(self.noise_warmup, int) and self.noise_warmup >= 0):
+            raise ValueError(f'parameter noise_warmup out of range: {self.noise_warmup!r} (an int >= 0)')
         for name, ok in checks:
             if not (math.isfinite(getattr(self, name)) and ok):
                 raise ValueError(f'parameter {name} out of range: {getattr(self, name)!r}')
@@ -202,10 +210,11 @@ class ObserverSettings:
         return any(float(self.noise.get(c, 0.0)) <= 0 for c in self.channels)
 
     def noise_std(self, pm):
-        """1 sigma per measured channel: the parameter, or a start guess of 0.1 % of the channel's
-        scale (F_REF / k, F_REF / sqrt(k m), v_s) that the innovations then adapt."""
-        guess = {'delta': 1e-3 * F_REF / pm.k, 'v': 1e-3 * F_REF / math.sqrt(pm.k * pm.mass),
-                 'z': 1e-3 * pm.v_s}
+        """1 sigma per measured channel: the parameter, or the start guess that the residuals
+        then adapt (observer.process.initial_noise_guess: 3 % of F_REF / k for delta, 0.1 % of
+        F_REF / sqrt(k m) for v and of v_s for z)."""
+        from contact_estimator.observer.process import initial_noise_guess
+        guess = dict(zip(self.channels, initial_noise_guess(pm, self.channels)))
         return [float(self.noise.get(c, 0.0)) or guess[c] for c in self.channels]
 
 
@@ -248,7 +257,8 @@ class ObserverMode:
         s = self.settings
         pm = self.prior.process_model(material, s.c_prior, s.c_prior_std)
         self.filter = ContactEKF(pm, s.channels, noise_std=s.noise_std(pm), adaptive_R=s.adaptive,
-                                 noise=s.process_noise())
+                                 noise=s.process_noise(), noise_estimator=s.noise_estimator,
+                                 warmup=s.noise_warmup)
         self._material = material
         self.reset()
 
