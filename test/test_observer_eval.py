@@ -62,11 +62,17 @@ def test_eval_writes_table_plots_and_readme_block(tiny_eval):
     table = (out / 'eval_table.md').read_text()
     assert table.count('\n| multisine00/') + table.count('\n| step00/') + table.count('\n| ramp00/') == 8
     assert '| **worst** |' in table and '## Targets' in table
-    for key in ('learned', 'ekf_true_c', 'ekf_lugre', 'ls_sim', 'savgol', 'pinn'):
+    for key in ('learned', 'learned_auto', 'ekf_true_c', 'ekf_lugre', 'ls_sim', 'savgol', 'pinn'):
         assert all(f'{key}_fn' in r and np.isfinite(r[f'{key}_fn']) for r in rows)
+    # the node's default (noise estimated) is its own filter, with the bars checked on it too
+    assert any(r['learned_auto_fn'] != r['learned_fn'] for r in rows)
+    assert all(np.isfinite(r['learned_auto_cmax']) for r in rows)
+    keys = [c['key'] for c in summary['targets']]
+    assert {'fn_raw_auto', 'ft_raw_auto', 'damping_auto'} <= set(keys)
     assert (out / 'multisine00.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
     block = (out / 'summary.md').read_text().strip()
     assert block in (tmp / 'README.md').read_text() and 'old' not in (tmp / 'README.md').read_text()
+    assert 'noise estimated (the node default)' in block and 'learned, noise est. F_n' in block
     assert summary['wrong_descriptor']['n'] >= 1
 
 

@@ -6,7 +6,9 @@ as the issue defines them): raw, causal SG, LS c_n fit + simulation, the EKF wit
 (the floor: with the true process model, the effect included), the classical LuGre EKF (c 30 % off), the learned observer (the EKF with the learned
 process model of the case's data world, prior c_hat(e)), the time-indexed PINN when given, and
 the damping target's floor (`ekf_true_adapt`: the true process model adapting what the learned
-observer adapts, from the truth: where it leaves c_n the stream cannot identify the damping).
+observer adapts, from the truth: where it leaves c_n the stream cannot identify the damping), and
+the learned observer as the node runs it by default (`learned_auto`: the noise not given but
+estimated online from observer.process.initial_noise_guess, observer.adaptive_noise).
 Per case: F_n and F_t MAE as ratios to raw, the damping error from 2 s after contact, NIS
 consistency; `summarise` checks the issue's targets (PASS/FAIL, worst case, the floor beside).
 """
@@ -19,9 +21,10 @@ from contact_estimator.observer import baselines as bl
 from contact_estimator.observer.ekf import CHANNELS, ContactEKF, run_filter
 from contact_estimator.observer.evalset import EvalStream
 from contact_estimator.observer.nis import window_flags
-from contact_estimator.observer.process import ProcessModel, ProcessNoise
+from contact_estimator.observer.process import ProcessModel, ProcessNoise, initial_noise_guess
 
-FILTERS = ('ekf_true_c', 'ekf_lugre', 'learned')
+FILTERS = ('ekf_true_c', 'ekf_lugre', 'learned', 'learned_auto')
+ADAPTING = ('ekf_lugre', 'learned', 'ekf_true_adapt', 'learned_auto')
 
 
 def _settings(cfg: dict):
@@ -38,12 +41,17 @@ def classical_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise) -> dict:
 
 
 def learned_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Callable,
-                descriptor_of=None) -> dict:
+                descriptor_of=None, estimated_noise: bool = False) -> dict:
     """The learned observer; process_for(material) -> ProcessModel (the learned process model of
-    the case's world); descriptor_of: the material it is told (default the stream's own)."""
+    the case's world); descriptor_of: the material it is told (default the stream's own);
+    estimated_noise: the noise learned online from the start guess (the node's default) instead
+    of given."""
     ch = _settings(cfg)[0]
     pm = process_for(descriptor_of or es.series.material)
-    f = ContactEKF(pm, ch, noise_std=es.noise_std[[CHANNELS.index(x) for x in ch]], noise=noise)
+    if estimated_noise:
+        f = ContactEKF(pm, ch, noise_std=initial_noise_guess(pm, ch), noise=noise, adaptive_R=True)
+    else:
+        f = ContactEKF(pm, ch, noise_std=es.noise_std[[CHANNELS.index(x) for x in ch]], noise=noise)
     return run_filter(f, es.series.t, es.series.f_ext, es.series.measured, es.case.start)
 
 
@@ -61,6 +69,7 @@ def run_methods(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Opt
                                                       es.noise_std, noise, ch, c.start,
                                                       effect=c.effect, c_prior_std=_settings(cfg)[1])
         out['learned'] = learned_ekf(es, cfg, noise, process_for)
+        out['learned_auto'] = learned_ekf(es, cfg, noise, process_for, estimated_noise=True)
     if pinn is not None:
         out['pinn'] = bl.time_indexed(pinn, s.material, s.t, c.profile.t_contact)
     return out
@@ -89,7 +98,7 @@ def case_row(es: EvalStream, res: Dict[str, dict], cfg: dict) -> dict:
         row[f'{name}_fn_mae'] = _mae(r['f_n'], fn, sel)
         row[f'{name}_fn'] = row[f'{name}_fn_mae'] / raw_n
         row[f'{name}_ft'] = _mae(r['f_t'], ft, sel) / raw_t
-        if name in ('ekf_lugre', 'learned', 'ekf_true_adapt') and 'c' in r:
+        if name in ADAPTING and 'c' in r:
             err = np.abs(r['c'][i2:] / m.c_n - 1.0)
             row[f'{name}_c2'], row[f'{name}_cmax'] = float(err[0]), float(np.max(err))
             row[f'{name}_sc2'] = float(r['sigma_c'][i2] / r['c'][i2])

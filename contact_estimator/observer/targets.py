@@ -77,6 +77,11 @@ TARGETS = (
     Target('vs_ls_effect', 'learned F_n MAE <= 0.5x the least-squares fit + simulation, effect on',
            _ratio('learned_fn_mae', 'ls_sim_fn_mae'), 0.5, EFFECT, size=_get('learned_fn')),
 )
+# The first three bars again for the learned observer as the node runs it by default: the noise
+# not given but estimated online (evaluation's `learned_auto`).
+_AUTO = {'fn_raw': 'learned_auto_fn', 'ft_raw': 'learned_auto_ft', 'damping': 'learned_auto_cmax'}
+TARGETS += tuple(Target(f'{t.key}_auto', f'{t.text}; noise estimated (the node default)', _get(_AUTO[t.key]),
+                        t.limit, t.applies, t.floor, t.percent) for t in TARGETS if t.key in _AUTO)
 # What the issue measured for the classical LuGre EKF (the floor to beat), for comparison.
 CLASSICAL_BAR = {'fn': (0.05, 0.13), 'ft': (0.07, 0.19), 'c_2s': 0.01}
 
