@@ -29,8 +29,9 @@ def test_demo_live_part_with_given_model(ros_env, tmp_path, tiny_model):
     assert 'no training in this run' in proc.stdout
     assert np.isfinite(summary['force_mae_n']) and 0.0 <= summary['admissible_share'] <= 1.0
     # the observer meets the bars on a push no model saw (F_n <= 0.15x raw k*delta_meas,
-    # damping within 2 %; measured 0.018x and 0.01 %, with the node's default adaptive noise; a
-    # bug that stopped the damping update under adaptive noise gave 0.43x and 2.2 %); the
+    # damping within 2 %; measured 0.018x and 0.01 % with the node's default adaptive noise before
+    # its start guess changed on 2026-12-24; a bug that stopped the damping update under adaptive
+    # noise gave 0.43x and 2.2 %); the
     # time-indexed model cannot see the push
     assert summary['force_mae_n'] <= 0.15 * summary['raw_mae_n'], summary
     assert abs(float(summary['damping_estimate']) / summary['true_c_n'] - 1) <= 0.02, summary

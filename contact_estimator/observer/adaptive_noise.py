@@ -54,15 +54,13 @@ class NoiseAdapter:
         self.n[j] += 1
         self.R[j] = max((1.0 - beta) * self.R[j] + beta * est, self.floor[j])
 
-    def samples(self) -> int:
-        return min(self.n) if self.n else 0
-
 
 def rerun_warmup(ekf):
-    """Filter the buffered warm-up samples again from their first, with the R learned so far
-    (held during the rerun; Q and v_excite follow it, as for a filter given that R), once; returns the estimate of the newest sample. `ekf` is a
-    ContactEKF: `_warm` holds (dt, f_prev, f_now, y) from its last reset on, `_warm_theta` the
-    theta it had when the first update came (a restart may keep the damping estimate)."""
+    """Filter the buffered warm-up samples again from their first, once, with the R learned so
+    far (held during the rerun; Q and v_excite follow it, as for a filter given that R); returns
+    the estimate of the newest sample. `ekf` is a ContactEKF: `_warm` holds (dt, f_prev, f_now, y)
+    from its last reset on, `_warm_theta` the theta it had when the first update came (a restart
+    may keep the damping estimate)."""
     buf, ekf._warm, ekf.warmup = ekf._warm, [], 0
     adaptive, ekf.adaptive_R = ekf.adaptive_R, False
     try:

@@ -82,7 +82,7 @@ class ContactEKF:
         noise_std = [float(s) for s in noise_std]
         if len(noise_std) != len(self.channels) or not all(s > 0 and math.isfinite(s) for s in noise_std):
             raise ValueError('noise_std must give one finite value > 0 per measured channel')
-        self.adaptive_R, self.tau_R = bool(adaptive_R), float(tau_R)
+        self.adaptive_R = bool(adaptive_R)
         self.adapter = NoiseAdapter([s * s for s in noise_std], tau_R, noise_estimator)
         self.R = self.adapter.R                  # the adapter updates it in place
         self.warmup = int(warmup) if self.adaptive_R else 0

@@ -48,10 +48,8 @@ def learned_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Cal
     of given."""
     ch = _settings(cfg)[0]
     pm = process_for(descriptor_of or es.series.material)
-    if estimated_noise:
-        f = ContactEKF(pm, ch, noise_std=initial_noise_guess(pm, ch), noise=noise, adaptive_R=True)
-    else:
-        f = ContactEKF(pm, ch, noise_std=es.noise_std[[CHANNELS.index(x) for x in ch]], noise=noise)
+    std = initial_noise_guess(pm, ch) if estimated_noise else es.noise_std[[CHANNELS.index(x) for x in ch]]
+    f = ContactEKF(pm, ch, noise_std=std, noise=noise, adaptive_R=estimated_noise)
     return run_filter(f, es.series.t, es.series.f_ext, es.series.measured, es.case.start)
 
 

@@ -210,8 +210,8 @@ class ObserverSettings:
         return any(float(self.noise.get(c, 0.0)) <= 0 for c in self.channels)
 
     def noise_std(self, pm):
-        """1 sigma per measured channel: the parameter, or the start guess that the residuals
-        then adapt (observer.process.initial_noise_guess: 3 % of F_REF / k for delta, 0.1 % of
+        """1 sigma per measured channel: the parameter, or the start guess that the filter then
+        adapts online (observer.process.initial_noise_guess: 3 % of F_REF / k for delta, 0.1 % of
         F_REF / sqrt(k m) for v and of v_s for z)."""
         from contact_estimator.observer.process import initial_noise_guess
         guess = dict(zip(self.channels, initial_noise_guess(pm, self.channels)))
