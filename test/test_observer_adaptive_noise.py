@@ -64,7 +64,7 @@ def test_warmup_rerun_equals_the_filter_given_the_learned_noise():
     f = ContactEKF(pm, ('delta', 'v'), noise_std=initial_noise_guess(pm, ('delta', 'v')),
                    adaptive_R=True, warmup=w)
     run_filter(f, s.t[:w + 1], s.f_ext[:w + 1], s.measured[:w + 1])
-    assert f.warmup == 0 and f.adapter.n == [w, w]
+    assert f.warm.n == 0 and f.adapter.n == [w, w]
     g = ContactEKF(pm, ('delta', 'v'), noise_std=np.sqrt(f.R))
     run_filter(g, s.t[:w + 1], s.f_ext[:w + 1], s.measured[:w + 1])
     np.testing.assert_allclose(f.x, g.x, rtol=1e-12, atol=1e-15)

@@ -180,7 +180,7 @@ def test_the_noise_estimator_parameters_reach_the_filter():
         runs[(estimator, warmup)] = [e.obs.f_t for e in _feed(mode, s, 'state_first')]
         f = mode.filter
         assert f.adaptive_R and f.adapter.innovation == (estimator == 'innovation')
-        assert f.warmup == 0 and f.adapter.n == [len(s.t) - 1] * 2     # the rerun adapts nothing
+        assert f.warm.n == 0 and f.adapter.n == [len(s.t) - 1] * 2     # the rerun adapts nothing
     assert runs[('innovation', 30)] != runs[('innovation', 0)] != runs[('residual', 0)]
     with pytest.raises(ValueError, match='parameter noise_estimator must be one of'):
         observer_settings(dict(p, noise_estimator='kalman'))

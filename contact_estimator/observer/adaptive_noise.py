@@ -55,20 +55,48 @@ class NoiseAdapter:
         self.R[j] = max((1.0 - beta) * self.R[j] + beta * est, self.floor[j])
 
 
+class Warmup:
+    """The first `n` updates after a filter's reset (dt, f_prev, f_now, y), kept to filter them
+    once more with the R learned from them (`rerun_warmup`); n = 0: no warm-up."""
+
+    def __init__(self, n: int):
+        self.n = max(0, int(n))
+        self.samples = []        # the first entry is the reset's measurement alone
+        self.theta = None        # theta when the first update came (a restart may keep it)
+
+    def start(self, y) -> None:
+        """A reset from measurement y; None (a reset to an explicit state): nothing to rerun."""
+        if self.n > 0:
+            self.samples = [(None, None, None, list(y))] if y is not None else []
+
+    def record(self, theta, dt: float, f_prev: float, f_now: float, y) -> None:
+        if self.n > 0 and self.samples:
+            if len(self.samples) == 1:
+                self.theta = list(theta)
+            self.samples.append((dt, f_prev, f_now, list(y)))
+
+    @property
+    def due(self) -> bool:
+        return self.n > 0 and len(self.samples) > self.n
+
+    def take(self):
+        """The kept samples and theta; the warm-up ends (once per filter)."""
+        samples, self.samples, self.n = self.samples, [], 0
+        return samples, self.theta
+
+
 def rerun_warmup(ekf):
-    """Filter the buffered warm-up samples again from their first, once, with the R learned so
-    far (held during the rerun; Q and v_excite follow it, as for a filter given that R); returns
-    the estimate of the newest sample. `ekf` is a ContactEKF: `_warm` holds (dt, f_prev, f_now, y)
-    from its last reset on, `_warm_theta` the theta it had when the first update came (a restart
-    may keep the damping estimate)."""
-    buf, ekf._warm, ekf.warmup = ekf._warm, [], 0
+    """Filter the warm-up samples of `ekf` (a ContactEKF; `ekf.warm`, a Warmup) again from their
+    first, once, with the R learned so far (held during the rerun; Q and v_excite follow it, as
+    for a filter given that R); returns the estimate of the newest sample."""
+    samples, theta = ekf.warm.take()
     adaptive, ekf.adaptive_R = ekf.adaptive_R, False
     try:
         ekf.tie_process_noise()
-        ekf.reset(buf[0][3])
-        ekf.x[3:] = ekf._warm_theta
+        ekf.reset(samples[0][3])
+        ekf.x[3:] = theta
         est = None
-        for dt, f_prev, f_now, y in buf[1:]:
+        for dt, f_prev, f_now, y in samples[1:]:
             est = ekf.update(dt, f_prev, f_now, y)
     finally:
         ekf.adaptive_R = adaptive

@@ -45,7 +45,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from contact_estimator.observer.adaptive_noise import NoiseAdapter, rerun_warmup
+from contact_estimator.observer.adaptive_noise import NoiseAdapter, Warmup, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
 from contact_estimator.observer.process import ProcessModel, ProcessNoise
@@ -85,9 +85,7 @@ class ContactEKF:
         self.adaptive_R = bool(adaptive_R)
         self.adapter = NoiseAdapter([s * s for s in noise_std], tau_R, noise_estimator)
         self.R = self.adapter.R                  # the adapter updates it in place
-        self.warmup = int(warmup) if self.adaptive_R else 0
-        self._warm = []                          # (dt, f_prev, f_now, y) since the last reset
-        self._warm_theta = None
+        self.warm = Warmup(warmup if self.adaptive_R else 0)
         self.noise = noise or ProcessNoise()
         self.tie_process_noise()
         self.p = model.n_params
@@ -140,8 +138,7 @@ class ContactEKF:
         self.P = [[var[i] if i == j else 0.0 for j in range(self.n)] for i in range(self.n)]
         self._force.reset()
         self._t_since_reset = 0.0
-        if self.warmup > 0:                  # the warm-up (adaptive_noise) restarts here
-            self._warm = [(None, None, None, list(y))] if y is not None and x0 is None else []
+        self.warm.start(y if x0 is None else None)       # the warm-up (adaptive_noise)
 
     # --- time update -----------------------------------------------------------------------
     def _rho(self):
@@ -379,10 +376,7 @@ class ContactEKF:
         if not (dt > 0.0 and math.isfinite(dt) and math.isfinite(f_prev) and math.isfinite(f_now)):
             raise ValueError(f'ContactEKF.update: dt must be finite and > 0 and the forces finite, '
                              f'got dt={dt!r}, f_prev={f_prev!r}, f_now={f_now!r}')
-        if self.warmup > 0 and self._warm:
-            if len(self._warm) == 1:         # theta as the caller left it after the reset
-                self._warm_theta = list(self.x[3:])
-            self._warm.append((dt, f_prev, f_now, list(y)))
+        self.warm.record(self.x[3:], dt, f_prev, f_now, y)
         fm = self._force.mid(dt, f_prev, f_now)
         self._t_since_reset += dt
         self.predict(dt, f_prev, f_now, fm)
@@ -394,6 +388,6 @@ class ContactEKF:
             self.resets += 1
             return self.outputs(math.inf, len(self.idx))
         nis, n = self.correct(y, dt)
-        if self.warmup > 0 and len(self._warm) > self.warmup:
+        if self.warm.due:
             return rerun_warmup(self)
         return self.outputs(nis, n)
