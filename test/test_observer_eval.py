@@ -9,12 +9,14 @@ import numpy as np
 import pytest
 
 from contact_estimator.config import load_config
-from contact_estimator.data.contact_bag import write_contact_bag
+from contact_estimator.data.contact_bag import read_contact_bag, write_contact_bag
 from contact_estimator.data.synthetic import synthetic_contact_data
-from contact_estimator.models.dynamics import save_dynamics
+from contact_estimator.models.dynamics import load_dynamics, save_dynamics
 from contact_estimator.observer import cli as obs_cli
 from contact_estimator.observer import eval_tables as report
 from contact_estimator.observer import evalset
+from contact_estimator.observer.ekf import ContactEKF, run_filter
+from contact_estimator.observer.process import ProcessModel, initial_noise_guess
 from contact_estimator.observer.targets import TARGETS, check, check_all
 from contact_estimator.physics.lugre import PhysicsConfig
 from contact_estimator.physics.materials import load_materials
@@ -154,6 +156,14 @@ def test_observer_run_on_a_bag(tmp_path, capsys):
     assert 'material_4' in out and 'F_n MAE' in out
     lines = (tmp_path / 'e.csv').read_text().splitlines()
     assert len(lines) == 1 + len(data.series[0].t)
+    # without --noise-std it is the node's default: R adapted from initial_noise_guess
+    s = read_contact_bag(bag).series[0]
+    pm = ProcessModel.learned(load_dynamics(ck).process_coefficients(s.material))
+    ref = run_filter(ContactEKF(pm, ('delta', 'v'), noise_std=initial_noise_guess(pm, ('delta', 'v')),
+                                adaptive_R=True), s.t, s.f_ext, s.measured)
+    col = lines[0].split(',').index('f_n')
+    f_n = np.array([float(line.split(',')[col]) for line in lines[1:]])
+    assert np.allclose(f_n, ref['f_n'], rtol=1e-8, atol=1e-9 * np.max(np.abs(ref['f_n'])))
     assert obs_cli.main(['run', '--bag', str(bag), '--model', str(tmp_path / 'missing.pt')]) == 2
 
 

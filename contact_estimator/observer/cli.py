@@ -44,8 +44,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument('--bag', required=True, help='contact bag folder (recorder or generate)')
     run.add_argument('--model', required=True, help='dynamics checkpoint (trainer --method dynamics)')
     run.add_argument('--noise-std', type=float, nargs=2, default=None, metavar=('DELTA', 'V'),
-                     help='sensor 1 sigma of delta [m] and v [m/s] (default: estimated from '
-                          'the innovations, starting at 1 %% of each channel\'s std)')
+                     help='sensor 1 sigma of delta [m] and v [m/s] (default: estimated online, '
+                          'as the node does, from observer.process.initial_noise_guess)')
     run.add_argument('--out', default=None, help='CSV of the estimates to write')
     return p
 
@@ -231,13 +231,13 @@ def run_bag(args) -> int:
     from contact_estimator.data.contact_bag import read_contact_bag
     from contact_estimator.models.dynamics import load_dynamics
     from contact_estimator.observer.ekf import ContactEKF, run_filter
-    from contact_estimator.observer.process import ProcessModel
+    from contact_estimator.observer.process import ProcessModel, initial_noise_guess
     model = load_dynamics(args.model)
     data = read_contact_bag(args.bag)
     lines = ['material,t,f_n,f_t,sigma_fn,sigma_ft,margin,p_admissible,c,sigma_c,nis']
     for s in data.series:
         pm = ProcessModel.learned(model.process_coefficients(s.material))
-        std = args.noise_std or list(0.01 * np.std(s.measured[:, :2], axis=0))
+        std = args.noise_std or initial_noise_guess(pm, ('delta', 'v'))
         f = ContactEKF(pm, ('delta', 'v'), noise_std=std, adaptive_R=args.noise_std is None)
         o = run_filter(f, s.t, s.f_ext, s.measured)
         msg = f'{s.material.name}: {len(s.t)} samples, c {o["c"][-1]:.1f} +- {o["sigma_c"][-1]:.1f} N s/m'
