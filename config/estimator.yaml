@@ -28,6 +28,7 @@ contact_estimator:
     noise_z: 0.0                # [m] (only if z is a channel)
     noise_estimator: innovation # estimated noise from the innovations (or: residual)
     noise_warmup: 30            # estimated noise: refilter the first 30 samples once with the learned noise (0 = off)
+    noise_guess_weight: 0.3     # estimated noise: the start guess weighs 0.3 of a sample in the running mean
     c_prior: 0.0                # prior damping [N s/m]; 0 = material table / learned c_hat(e)
     c_prior_std: 0.3            # prior 1 sigma of log(c / c_prior)
     damping_walk: 0.001         # random walk of log(c) [1/sqrt(s)] (0 = constant damping)

@@ -9,7 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from contact_estimator.observer import ContactEKF, ProcessModel, run_filter
+from contact_estimator.config import load_config
+from contact_estimator.observer import ContactEKF, ProcessModel, evalset, run_filter
+from contact_estimator.observer.baselines import truth_process_model
 from contact_estimator.observer.adaptive_noise import NoiseAdapter
 from contact_estimator.observer.process import initial_noise_guess
 from contact_estimator.physics.pushes import Onset
@@ -35,18 +37,52 @@ def test_estimate_converges_to_the_noise_from_either_side(estimator, start):
     assert a.n == [2000]
 
 
-def test_the_start_guess_weighs_as_one_sample():
-    a = NoiseAdapter([1.0, 1.0], tau=2.0)
-    a.update(0, 0.01, 3.0, 1.0, 0.0, 0.0)          # estimate nu^2 - p = 8
-    assert a.R[0] == pytest.approx(0.5 * 1.0 + 0.5 * 8.0)
-    a.update(0, 0.01, 0.0, 1.0, 0.0, 0.0)          # nu^2 - p < 0: floored at 0
-    assert a.R[0] == pytest.approx((2.0 / 3.0) * 4.5)
+def test_the_start_guess_weighs_guess_weight_samples():
+    a = NoiseAdapter([1.0, 1.0], tau=2.0, guess_weight=1.0)
+    a.update(0, 0.01, 3.0, 0.0, 0.0, 0.0)          # p_prior 0: weight 1, estimate nu^2 = 9
+    assert a.R[0] == pytest.approx(0.5 * 1.0 + 0.5 * 9.0)
+    a.update(0, 0.01, 0.0, 0.0, 0.0, 0.0)          # estimate 0
+    assert a.R[0] == pytest.approx((2.0 / 3.0) * 5.0)
     for _ in range(1000):                          # past tau / dt samples: the exponential mean
         a.update(1, 0.01, 0.0, 0.0, 0.0, 0.0)
     before = a.R[1]
     assert 1e-6 < before < 1e-3                    # above the floor (1e-6 of the guess)
     a.update(1, 0.01, 2.0, 0.0, 0.0, 0.0)          # weight dt / tau = 0.005
     assert a.R[1] == pytest.approx(0.995 * before + 0.005 * 4.0)
+    g = NoiseAdapter([1.0], tau=2.0, guess_weight=0.25)
+    g.update(0, 0.01, 3.0, 0.0, 0.0, 0.0)
+    assert g.R[0] == pytest.approx((0.25 * 1.0 + 9.0) / 1.25)
+    with pytest.raises(ValueError, match='guess_weight'):
+        NoiseAdapter([1.0], guess_weight=0.0)
+
+
+def test_an_innovation_weighs_by_its_information_on_the_noise():
+    """Var(nu^2) = 2 S^2: a sample whose predicted variance dwarfs R says little about R. In the
+    first samples after a reset and at a contact onset p_prior is 100-5000x R on the evaluation
+    streams; weighed as one sample each, those innovations had set the v noise estimate at 2.5x
+    the truth after the warm-up of ramp02/material_7/s0.02 (from the true noise as the guess)."""
+    a = NoiseAdapter([1.0])
+    a.update(0, 0.01, 60.0, 1000.0, 0.0, 0.0)      # estimate 2600, weight (1 / 1001)^2
+    assert a.R[0] == pytest.approx(1.0, rel=0.01)
+    # a consistent filter whose every 10th predicted variance is 1000 R: within 20 % in every draw
+    r_true = 4e-6
+    for seed in range(20):
+        rng, b = np.random.default_rng(seed), NoiseAdapter([3.0 * r_true])
+        for i in range(300):
+            p = 1000.0 * r_true if i % 10 == 0 else 0.1 * r_true
+            b.update(0, 0.01, rng.normal(0.0, math.sqrt(p + r_true)), p, 0.0, 0.0)
+        assert 0.8 < b.R[0] / r_true < 1.2, seed
+
+
+def test_the_reset_transient_leaves_the_noise_estimate_alone():
+    cfg = load_config('observer_eval', overrides={'time': {'t_end': 3.0}})
+    name = 'ramp02/material_7/s0.02/quadratic'
+    es = evalset.simulate_cases([c for c in evalset.build_cases(cfg) if c.name == name], cfg)[name]
+    s, ns = es.series, es.noise_std[[0, 1]]
+    pm = truth_process_model(s.material, es.case.effect, 1.0)
+    f = ContactEKF(pm, ('delta', 'v'), noise_std=ns, adaptive_R=True)
+    run_filter(f, s.t[:31], s.f_ext[:31], s.measured[:31])     # the warm-up: 30 updates
+    assert np.all(np.abs(np.sqrt(f.R) / ns - 1.0) < 0.3), np.sqrt(f.R) / ns
 
 
 def test_bad_settings_are_refused_with_the_reason():

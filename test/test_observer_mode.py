@@ -167,22 +167,28 @@ def test_the_damping_walk_parameters_reach_the_filter():
 
 
 def test_the_noise_estimator_parameters_reach_the_filter():
-    """noise_estimator / noise_warmup (node parameters) reach the EKF when its noise is estimated
+    """noise_estimator / noise_warmup / noise_guess_weight (node parameters) reach the EKF when its noise is estimated
     (noise_* 0, the default); the warm-up runs once (it is 0 after it); bad values are refused
     naming the parameter."""
     from contact_estimator.ros.estimator_params import PARAM_BY_NAME, observer_settings
     s, _ = stream('material_3', forcing=SHIFT, t_end=1.0, seed=7)
     p = {q.name: q.default for q in PARAM_BY_NAME.values()}
     runs = {}
-    for estimator, warmup in (('innovation', 30), ('innovation', 0), ('residual', 0)):
+    for estimator, warmup, weight in (('innovation', 30, 1.0), ('innovation', 0, 1.0), ('residual', 0, 1.0),
+                                      ('innovation', 30, 0.1)):
         mode = ObserverMode(ClassicalPrior(), observer_settings(dict(p, noise_estimator=estimator,
-                                                                     noise_warmup=warmup)))
-        runs[(estimator, warmup)] = [e.obs.f_t for e in _feed(mode, s, 'state_first')]
+                                                                     noise_warmup=warmup,
+                                                                     noise_guess_weight=weight)))
+        runs[(estimator, warmup, weight)] = [e.obs.f_t for e in _feed(mode, s, 'state_first')]
         f = mode.filter
         assert f.adaptive_R and f.adapter.innovation == (estimator == 'innovation')
+        assert f.adapter.guess_weight == weight
         assert f.warm.n == 0 and f.adapter.n == [len(s.t) - 1] * 2     # the rerun adapts nothing
-    assert runs[('innovation', 30)] != runs[('innovation', 0)] != runs[('residual', 0)]
+    assert runs[('innovation', 30, 1.0)] != runs[('innovation', 0, 1.0)] != runs[('residual', 0, 1.0)]
+    assert runs[('innovation', 30, 1.0)] != runs[('innovation', 30, 0.1)]
     with pytest.raises(ValueError, match='parameter noise_estimator must be one of'):
         observer_settings(dict(p, noise_estimator='kalman'))
     with pytest.raises(ValueError, match='parameter noise_warmup out of range'):
         observer_settings(dict(p, noise_warmup=-1))
+    with pytest.raises(ValueError, match='parameter noise_guess_weight out of range'):
+        observer_settings(dict(p, noise_guess_weight=0.0))

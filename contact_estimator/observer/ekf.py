@@ -45,7 +45,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from contact_estimator.observer.adaptive_noise import NoiseAdapter, Warmup, rerun_warmup
+from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT, NoiseAdapter, Warmup, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
 from contact_estimator.observer.process import ProcessModel, ProcessNoise
@@ -68,7 +68,7 @@ class ContactEKF:
                  tau_R: float = 2.0, theta0=0.0, force_interp: str = 'cubic',
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
                  excitation_update: bool = True, noise_estimator: str = 'innovation',
-                 warmup: int = 30):
+                 warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]
@@ -83,7 +83,7 @@ class ContactEKF:
         if len(noise_std) != len(self.channels) or not all(s > 0 and math.isfinite(s) for s in noise_std):
             raise ValueError('noise_std must give one finite value > 0 per measured channel')
         self.adaptive_R = bool(adaptive_R)
-        self.adapter = NoiseAdapter([s * s for s in noise_std], tau_R, noise_estimator)
+        self.adapter = NoiseAdapter([s * s for s in noise_std], tau_R, noise_estimator, noise_guess_weight)
         self.R = self.adapter.R                  # the adapter updates it in place
         self.warm = Warmup(warmup if self.adaptive_R else 0)
         self.noise = noise or ProcessNoise()

@@ -7,6 +7,7 @@ read-only `qos_overrides.<topic>.subscription.{history,depth,reliability,durabil
 """
 import math
 
+from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS
 from contact_estimator.ros.estimator_core import BACKENDS, DEFAULT_LIMITS, MODES, InputLimits
 from contact_estimator.ros.health import HealthRules
@@ -55,6 +56,8 @@ PARAMS = [
     Param('noise_warmup', 30, 'int',
           'observer: with an estimated noise, filter the first this many samples once more with the '
           'noise learned from them (an underestimated noise at the start leaves z off at rest; 0 = off)'),
+    Param('noise_guess_weight', GUESS_WEIGHT, 'float',
+          'observer: with an estimated noise, how many samples the start guess weighs in its running mean (> 0)'),
     Param('c_prior', 0.0, 'float',
           'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
     Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
@@ -142,4 +145,4 @@ def observer_settings(p: dict) -> ObserverSettings:
     return ObserverSettings(tuple(p['observer_channels']), {c: p[f'noise_{c}'] for c in ('delta', 'v', 'z')},
                             p['c_prior'], p['c_prior_std'], p['nis_window'], p['nis_alpha'], restart,
                             p['damping_walk'], p['damping_walk_excitation'], p['noise_estimator'],
-                            p['noise_warmup'])
+                            p['noise_warmup'], p['noise_guess_weight'])

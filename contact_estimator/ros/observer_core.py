@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Optional
 
+from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT
 from contact_estimator.physics.lugre import CONE_EPSILON
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
 
@@ -177,6 +178,7 @@ class ObserverSettings:
     damping_walk_excitation: float = 3.0      # ProcessNoise.rw_excitation
     noise_estimator: str = 'innovation'       # observer.adaptive_noise.ESTIMATORS
     noise_warmup: int = 30                    # ContactEKF warmup (adaptive noise only)
+    noise_guess_weight: float = GUESS_WEIGHT  # observer.adaptive_noise.NoiseAdapter guess_weight
 
     def __post_init__(self):
         ch = tuple(self.channels)
@@ -189,7 +191,8 @@ class ObserverSettings:
         checks = (('c_prior', self.c_prior >= 0), ('c_prior_std', self.c_prior_std > 0),
                   ('nis_window', self.nis_window > 0), ('nis_alpha', 0 < self.nis_alpha < 1),
                   ('damping_walk', self.damping_walk >= 0),
-                  ('damping_walk_excitation', self.damping_walk_excitation >= 0))
+                  ('damping_walk_excitation', self.damping_walk_excitation >= 0),
+                  ('noise_guess_weight', self.noise_guess_weight > 0))
         from contact_estimator.observer.adaptive_noise import ESTIMATORS
         if self.noise_estimator not in ESTIMATORS:
             raise ValueError(f'parameter noise_estimator must be one of {list(ESTIMATORS)}, '
@@ -258,7 +261,7 @@ class ObserverMode:
         pm = self.prior.process_model(material, s.c_prior, s.c_prior_std)
         self.filter = ContactEKF(pm, s.channels, noise_std=s.noise_std(pm), adaptive_R=s.adaptive,
                                  noise=s.process_noise(), noise_estimator=s.noise_estimator,
-                                 warmup=s.noise_warmup)
+                                 warmup=s.noise_warmup, noise_guess_weight=s.noise_guess_weight)
         self._material = material
         self.reset()
 
