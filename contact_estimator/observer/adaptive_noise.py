@@ -34,10 +34,11 @@ noise given, all of it accrued in the first 0.2 s). So the EKF filters its first
 samples once more, from the first, with the R learned from them (`rerun_warmup`).
 
 The node's default (noise estimated) against the noise given, learned observer, whole sets:
-validation (312 cases) F_t <= 0.3x raw 310 (given 310; innovation without the warm-up 304;
-residual without 303; all as before 2026-12-24, the delta guess at 0.1 %: 241), damping within
-2 % 299 (301; 297; 297; 243), F_n <= 0.15x raw 312 in each; warm-up 30 or 60 alike. Held-out
-evaluation (324): F_t 313 (313), damping 305 (306), F_n 324 (324).
+validation (312 cases) F_t <= 0.3x raw 310 (given 310; before the weighted mean 310; innovation
+without the warm-up 304; residual without 303; all as before 2026-12-24, the delta guess at
+0.1 %: 241), damping within 2 % 301 (301; 299; 297; 297; 243), F_n <= 0.15x raw 312 in each;
+warm-up 30 or 60 alike. Held-out evaluation (324): F_t 313 (given 313), damping 307 (306; before
+the weighted mean 305), F_n 324 (324).
 """
 from typing import Sequence
 
