@@ -167,9 +167,9 @@ def test_the_damping_walk_parameters_reach_the_filter():
 
 
 def test_the_noise_estimator_parameters_reach_the_filter():
-    """noise_estimator / noise_warmup / noise_guess_weight (node parameters) reach the EKF when its noise is estimated
-    (noise_* 0, the default); the warm-up runs once (it is 0 after it); bad values are refused
-    naming the parameter."""
+    """noise_estimator / noise_warmup / noise_guess_weight (node parameters) reach the EKF when its
+    noise is estimated (noise_* 0, the default); the warm-up runs once (it is 0 after it); bad
+    values are refused naming the parameter."""
     from contact_estimator.ros.estimator_params import PARAM_BY_NAME, observer_settings
     s, _ = stream('material_3', forcing=SHIFT, t_end=1.0, seed=7)
     p = {q.name: q.default for q in PARAM_BY_NAME.values()}

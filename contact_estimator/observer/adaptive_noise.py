@@ -72,10 +72,10 @@ class NoiseAdapter:
             w = (r / (p_prior + r)) ** 2         # the sample's information on R, relative
         else:
             est, w = res * res + p_post, 1.0
-        beta = max(w * dt / self.tau, w / (self.n_eff[j] + self.guess_weight + w))
+        beta = min(1.0, max(w * dt / self.tau, w / (self.n_eff[j] + self.guess_weight + w)))
         self.n[j] += 1
         self.n_eff[j] += w
-        self.R[j] = max((1.0 - min(beta, 1.0)) * r + min(beta, 1.0) * est, self.floor[j])
+        self.R[j] = max((1.0 - beta) * r + beta * est, self.floor[j])
 
 
 class Warmup:

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from types import SimpleNamespace
 from typing import Optional
 
-from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT
+from contact_estimator.observer.adaptive_noise import ESTIMATORS, GUESS_WEIGHT
 from contact_estimator.physics.lugre import CONE_EPSILON
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
 
@@ -193,7 +193,6 @@ class ObserverSettings:
                   ('damping_walk', self.damping_walk >= 0),
                   ('damping_walk_excitation', self.damping_walk_excitation >= 0),
                   ('noise_guess_weight', self.noise_guess_weight > 0))
-        from contact_estimator.observer.adaptive_noise import ESTIMATORS
         if self.noise_estimator not in ESTIMATORS:
             raise ValueError(f'parameter noise_estimator must be one of {list(ESTIMATORS)}, '
                              f'got {self.noise_estimator!r}')
