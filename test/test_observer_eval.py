@@ -78,6 +78,27 @@ def test_eval_writes_table_plots_and_readme_block(tiny_eval):
     assert summary['wrong_descriptor']['n'] >= 1
 
 
+def test_report_only_rebuilds_the_tables_from_the_rows(tiny_eval, capsys):
+    """`observer eval --report-only` writes the same table, summary and README block from rows.json
+    (nothing simulated); another configuration than the run's is refused with the reason."""
+    _, tmp = tiny_eval
+    out = tmp / 'out'
+    names = ('eval_table.md', 'summary.md', 'summary.json')
+    before = {n: (out / n).read_text() for n in names}
+    summary = json.loads(before['summary.json'])
+    summary['targets'] = []
+    (out / 'summary.json').write_text(json.dumps(summary))
+    (out / 'eval_table.md').write_text('stale')
+    args = ['eval', '--config', str(tmp / 'tiny.yaml'), '--out', str(out), '--report-only']
+    assert obs_cli.main(args + ['--readme', str(tmp / 'README.md')]) == 0
+    assert {n: (out / n).read_text() for n in names} == before
+    assert (out / 'summary.md').read_text().strip() in (tmp / 'README.md').read_text()
+    assert obs_cli.main(args[:1] + args[3:] + ['--quick']) == 2
+    assert 'pass the same options' in capsys.readouterr().err
+    assert obs_cli.main(['eval', '--out', str(tmp / 'nothing_here'), '--report-only']) == 2
+    assert 'rows.json' in capsys.readouterr().err
+
+
 def test_verdicts_agree_with_the_rows(tiny_eval):
     _, tmp = tiny_eval
     rows = json.loads((tmp / 'out' / 'rows.json').read_text())

@@ -5,6 +5,9 @@
         Markdown table with the targets (PASS/FAIL), PNG plots, rows.json and summary.json.
         Models not given on the command line are trained first with the trainer command (run as
         a subprocess: this layer does not import the training code) and cached under --models.
+    contact-estimator observer eval --report-only [--config ...] [--out ...] [--readme ...]
+        the same tables and verdicts again from that run's rows.json (after a change of the
+        targets; nothing is trained or simulated).
     contact-estimator observer run --bag BAG --model MODEL.pt [--out estimates.csv]
         the learned observer on every material stream of a contact bag (recorded measured_state
         + applied_force); prints the F_n / F_t MAE against the ground truth when the bag has it.
@@ -40,6 +43,10 @@ def build_parser() -> argparse.ArgumentParser:
                     '(default: train one with the config\'s preset on the paper push)')
     ev.add_argument('--no-pinn', action='store_true', help='leave the PINN row out')
     ev.add_argument('--readme', default=None, help='rewrite the summary block of this README')
+    ev.add_argument('--report-only', action='store_true',
+                    help="rebuild the targets, tables, summary and README block from --out's rows.json "
+                         'and summary.json (after a change of the targets): nothing is trained or '
+                         'simulated, the plots stay')
     run = sub.add_parser('run', help='run the learned observer on the streams of a contact bag')
     run.add_argument('--bag', required=True, help='contact bag folder (recorder or generate)')
     run.add_argument('--model', required=True, help='dynamics checkpoint (trainer --method dynamics)')
@@ -54,7 +61,9 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.INFO, format='[observer] %(message)s')
     try:
-        return run_eval(args) if args.action == 'eval' else run_bag(args)
+        if args.action == 'eval':
+            return run_report(args) if args.report_only else run_eval(args)
+        return run_bag(args)
     except (ValueError, KeyError, FileNotFoundError, OSError, subprocess.CalledProcessError) as exc:
         print(f'contact-estimator observer: error: {exc}', file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -149,8 +158,31 @@ def run_eval(args) -> int:
     summary = {'rows': rows, 'targets': checks, 'classical_bar': targets.classical_bar(rows),
                'models': info, 'learned_prior_error': priors, 'wrong_descriptor': wrong,
                'seconds': {'simulate': t_sim, 'evaluate': t_eval, 'total': time.perf_counter() - t_start},
-               'quick': bool(args.quick), 'n_cases': len(rows)}
+               'quick': bool(args.quick), 'n_cases': len(rows), 'config': args.config}
     _write(out, summary, cfg, kept, args)
+    return 0
+
+
+def run_report(args) -> int:
+    """`eval --report-only`: the verdicts and tables of an earlier run, from its rows."""
+    from contact_estimator.observer import evalset, targets
+    out = Path(args.out)
+    try:
+        rows = json.loads((out / 'rows.json').read_text())
+        summary = json.loads((out / 'summary.json').read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ValueError(f'--report-only needs the rows.json and summary.json of an earlier '
+                         f'`observer eval --out {out}`: {exc}') from exc
+    if not isinstance(rows, list) or len(rows) != summary.get('n_cases'):
+        raise ValueError(f'{out}: rows.json has {len(rows) if isinstance(rows, list) else "no"} rows, '
+                         f'summary.json says {summary.get("n_cases")} cases; rerun the evaluation')
+    if summary.get('quick', False) != bool(args.quick) or summary.get('config', args.config) != args.config:
+        raise ValueError(f'{out} was written with --config {summary.get("config")}'
+                         f'{" --quick" if summary.get("quick") else ""}; pass the same options')
+    cfg = evalset.eval_config(args.quick, args.config)
+    summary.update(rows=rows, targets=targets.check_all(rows, float(cfg['negligible_error'])),
+                   classical_bar=targets.classical_bar(rows), config=args.config)
+    _write(out, summary, cfg, {}, args)
     return 0
 
 
