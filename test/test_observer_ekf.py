@@ -342,6 +342,30 @@ def test_a_staircase_keeps_f_t_better_when_the_walk_pauses_in_the_dwells():
     assert max(c_err.values()) < 0.005
 
 
+def test_f_t_on_a_staircase_needs_the_damping_within_a_tenth_of_a_percent():
+    """Why the F_t target's reachable verdict also takes the adapting floor (observer.targets): on
+    this staircase (held-out step01, material_1, sigma 0.01, LuGre data) the true-c EKF meets
+    F_t <= 0.3x raw with c exact (0.115x), but not with c pinned 0.1 % low (0.89x), and 0.3 % off
+    gives 2.3-2.4x; the stream identifies c online only to 0.19 % (every adapting filter 0.42-0.48x)."""
+    from contact_estimator.observer.baselines import truth_process_model
+    from contact_estimator.observer.evalset import build_cases, eval_config, simulate_cases
+    cfg = eval_config()
+    name = 'step01/material_1/s0.01/none'
+    es = simulate_cases([c for c in build_cases(cfg) if c.name == name], cfg)[name]
+    s = es.series
+    truth = s.material.sigma0 * s.true_state[:, 2]
+    raw = np.mean(np.abs(s.material.sigma0 * s.measured[:, 2] - truth))
+    pm = replace(truth_process_model(s.material, es.case.effect), c_prior_std=1e-9)
+    ft = {}
+    for off in (0.0, -0.001, -0.003, 0.003):
+        f = ContactEKF(pm.with_prior(pm.c_prior * (1.0 + off)), ('delta', 'v'), noise_std=es.noise_std[:2],
+                       noise=ProcessNoise(rw_theta=0.0))
+        ft[off] = np.mean(np.abs(run_filter(f, s.t, s.f_ext, s.measured)['f_t'] - truth)) / raw
+    assert ft[0.0] < 0.2
+    assert ft[-0.001] > 0.3 * 2
+    assert min(ft[-0.003], ft[0.003]) > 1.5
+
+
 @pytest.mark.parametrize('adaptive_R', [False, True])
 @pytest.mark.parametrize('v,partial', [(0.0, False), (2e-4, False), (5e-4, True), (1e-3, False)])
 def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partial, adaptive_R):

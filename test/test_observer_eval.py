@@ -129,6 +129,13 @@ def test_the_reachable_verdict_excuses_only_failures_at_the_floor():
     assert res['verdict'] == 'FAIL' and res['verdict_reachable'] == 'PASS' and res['n_own_fails'] == 0
     far = dict(base, case='far_above_floor', learned_ft=1.2, ekf_true_c_ft=1.0)   # 1.2 > 1.1 x 1.0
     assert check(t, rows[:2] + [far])['own_fails'] == ['far_above_floor']
+    # the adapting floor (true model adapting c from the truth) excuses a failure the pinned one
+    # does not: the damping identified online is not close enough for F_t on a staircase
+    adapt = dict(base, case='adapting_floor', learned_ft=0.42, ekf_true_c_ft=0.12, ekf_true_adapt_ft=0.41)
+    res = check(t, [adapt])
+    assert res['verdict'] == 'FAIL' and res['verdict_reachable'] == 'PASS'
+    assert res['fails_floor_above_limit'] == 0 and res['fails_floor_adapt_above_limit'] == 1
+    assert check(t, [dict(adapt, learned_ft=0.46)])['own_fails'] == ['adapting_floor']   # > 1.1 x 0.41
     vs = next(x for x in TARGETS if x.key == 'vs_ekf_lugre')      # no floor: every failure is own
     r = dict(base, case='c', learned_fn_mae=2.0, ekf_lugre_fn_mae=1.0)
     assert check(vs, [r])['verdict_reachable'] == 'FAIL'

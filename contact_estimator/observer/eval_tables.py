@@ -38,7 +38,10 @@ def targets_table(checks: List[dict]) -> str:
         floor = '-'
         if 'floor_worst_on_fails' in c:
             floor = (f"above the limit on {c['fails_floor_above_limit']}/{c['n'] - c['n_pass']} "
-                     f"(worst {_fmt(c['floor_worst_on_fails'])})")
+                     f"(worst {_fmt(c['floor_worst_on_fails'], pct)})")
+        if 'floor_adapt_worst_on_fails' in c:
+            floor += (f"; adapting: {c['fails_floor_adapt_above_limit']}/{c['n'] - c['n_pass']} "
+                      f"(worst {_fmt(c['floor_adapt_worst_on_fails'], pct)})")
         per = []
         for w in worlds:
             b = c['by_world'].get(w, {})
@@ -104,14 +107,15 @@ def write_markdown(path: Path, summary: dict, header: str) -> None:
     parts = [header, '## Targets', targets_table(checks),
              'Ratios are MAE / raw MAE on the same samples (raw: k delta_meas, sigma0 z_meas); '
              '"floor" is the EKF with the true process model (c_n and the data world\'s effect, pinned); '
-             'the damping target\'s floor is that model adapting what the learned observer adapts '
-             '(c, and the effect\'s scale), started at the truth. '
+             '"adapting" (the damping target\'s only floor) is that model adapting what the learned '
+             'observer adapts (c, and the effect\'s scale), started at the truth. '
              'Damping: max |c/c_n - 1| from 2 s after '
              'contact (after the filter start for late starts). "Verdict where reachable" counts a '
-             'failing case as the floor\'s when the floor is above the limit too and the learned '
-             'observer within 1.1x of the floor (no observer of delta and v can do better there: '
-             'a late start cannot know z0, which enters neither delta nor v; an effect on a push '
-             'that does not excite it reads as damping), and a comparison between two estimators as '
+             'failing case as the floor\'s when a floor is above the limit too and the learned '
+             'observer within 1.1x of that floor (the true model does no better there: a late start '
+             'cannot know z0, which enters neither delta nor v; an effect on a push that does not '
+             'excite it reads as damping; on a staircase F_t needs the damping within 0.1 %, closer '
+             'than the stream identifies it online), and a comparison between two estimators as '
              'negligible when the learned F_n error is at most negligible_error (config) of the raw '
              'error; the strict verdict counts every case.',
              '## Median / worst by data world', world_summary(rows)]

@@ -8,8 +8,16 @@ said beside: the target is then not reachable by any observer with this measurem
 filter started mid-contact cannot know z0, which enters neither delta nor v; a Hunt-Crossley
 lambda*delta*v on a push of nearly constant delta reads as damping).
 
+F_n and F_t have a second floor, `floor_adapt`: the same true process model adapting what the
+learned observer adapts, started at the truth (the damping target's floor). An observer of a new
+material has to identify the damping online, and on a staircase F_t with z unmeasured hangs on it:
+measured on the three step failures of both sets (2026-12-24), the true-c EKF gives 0.02-0.17x
+raw with c at the truth, 0.54-0.89x with c pinned 0.1 % low, 0.25-0.78x 0.1 % high and 1.0-2.4x
+0.3 % off; every adapting filter tried (this EKF, its full update, the UKF), started at the truth,
+stays at 0.32-0.76x, with c within 0.19-0.34 % from 2.5 s.
+
 Two verdicts, both reported: `verdict` is the strict one (every case within the limit);
-`verdict_reachable` is PASS when every failing case is floor-limited (the floor above the limit
+`verdict_reachable` is PASS when every failing case is floor-limited (a floor above the limit
 and the learned observer within `floor_tol`, 1.1, the issue's own "within 1.1x" tolerance, of it)
 or, for the comparisons between two estimators, negligible: the learned F_n error itself at most
 `negligible` (config/observer_eval.yaml, default 0.01) of the raw error, where a ratio of two
@@ -33,6 +41,7 @@ class Target:
     applies: Callable[[dict], bool]
     floor: Optional[Callable[[dict], Optional[float]]] = None
     percent: bool = False
+    floor_adapt: Optional[Callable[[dict], Optional[float]]] = None   # true model, adapting (above)
     floor_tol: float = 1.1
     size: Optional[Callable[[dict], Optional[float]]] = None   # learned error / raw (comparisons)
 
@@ -45,10 +54,14 @@ def excused(target: Target, value: float, row: dict, negligible: float) -> bool:
 
 
 def at_floor(target: Target, value: float, row: dict) -> bool:
-    """A failing case that no observer of these measurements can bring within the limit: the
-    floor is above it and the learned observer within floor_tol of the floor."""
-    f = target.floor(row) if target.floor is not None else None
-    return f is not None and not math.isnan(f) and f > target.limit and value <= target.floor_tol * f
+    """A failing case that the true process model does not bring within the limit either: a floor
+    (pinned, or adapting as the learned observer does) is above it and the learned observer
+    within floor_tol of that floor."""
+    for floor in (target.floor, target.floor_adapt):
+        f = floor(row) if floor is not None else None
+        if f is not None and not math.isnan(f) and f > target.limit and value <= target.floor_tol * f:
+            return True
+    return False
 
 
 def _get(key):
@@ -65,9 +78,9 @@ EFFECT = lambda r: r['world'] != 'none'         # noqa: E731
 
 TARGETS = (
     Target('fn_raw', 'F_n MAE <= 0.15x raw k*delta_meas, every case, z unmeasured',
-           _get('learned_fn'), 0.15, ALL, _get('ekf_true_c_fn')),
+           _get('learned_fn'), 0.15, ALL, _get('ekf_true_c_fn'), floor_adapt=_get('ekf_true_adapt_fn')),
     Target('ft_raw', 'F_t MAE <= 0.3x raw sigma0*z_meas, z unmeasured', _get('learned_ft'), 0.3,
-           ALL, _get('ekf_true_c_ft')),
+           ALL, _get('ekf_true_c_ft'), floor_adapt=_get('ekf_true_adapt_ft')),
     Target('damping', 'damping estimate within 2 % from 2 s after contact, every material',
            _get('learned_cmax'), 0.02, ALL, _get('ekf_true_adapt_cmax'), True),
     Target('vs_ekf_lugre', 'learned F_n MAE <= 1.1x the classical LuGre EKF, LuGre data',
@@ -81,7 +94,8 @@ TARGETS = (
 # not given but estimated online (evaluation's `learned_auto`).
 _AUTO = {'fn_raw': 'learned_auto_fn', 'ft_raw': 'learned_auto_ft', 'damping': 'learned_auto_cmax'}
 TARGETS += tuple(Target(f'{t.key}_auto', f'{t.text}; noise estimated (the node default)', _get(_AUTO[t.key]),
-                        t.limit, t.applies, t.floor, t.percent) for t in TARGETS if t.key in _AUTO)
+                        t.limit, t.applies, t.floor, t.percent, floor_adapt=t.floor_adapt)
+                 for t in TARGETS if t.key in _AUTO)
 # What the issue measured for the classical LuGre EKF (the floor to beat), for comparison.
 CLASSICAL_BAR = {'fn': (0.05, 0.13), 'ft': (0.07, 0.19), 'c_2s': 0.01}
 
@@ -106,10 +120,12 @@ def check(target: Target, rows: List[dict], where: Callable[[dict], bool] = ALL,
     out['verdict_reachable'] = 'PASS' if not own else 'FAIL'
     if own:
         out['own_fails'] = sorted(r['case'] for _, r in own)
-    if target.floor is not None and fails:
-        floors = [target.floor(r) for _, r in fails]
-        out['fails_floor_above_limit'] = int(sum(1 for f in floors if f is not None and f > target.limit))
-        out['floor_worst_on_fails'] = float(max(f for f in floors if f is not None))
+    for name, floor in (('floor', target.floor), ('floor_adapt', target.floor_adapt)):
+        floors = [floor(r) for _, r in fails] if floor is not None else []
+        floors = [f for f in floors if f is not None and not math.isnan(f)]
+        if floors:
+            out[f'fails_{name}_above_limit'] = int(sum(1 for f in floors if f > target.limit))
+            out[f'{name}_worst_on_fails'] = float(max(floors))
     if fails:
         kinds = {}
         for _, r in fails:
