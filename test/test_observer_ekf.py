@@ -366,11 +366,13 @@ def test_f_t_on_a_staircase_needs_the_damping_within_a_tenth_of_a_percent():
     assert min(ft[-0.003], ft[0.003]) > 1.5
 
 
+@pytest.mark.parametrize('posterior', [True, False])
 @pytest.mark.parametrize('adaptive_R', [False, True])
 @pytest.mark.parametrize('v,partial', [(0.0, False), (2e-4, False), (5e-4, True), (1e-3, False)])
-def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partial, adaptive_R):
+def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partial, adaptive_R, posterior):
     """ContactEKF.correct: the theta rows take the gain e K with e = min(1, (|v| - 3 sd(v)) /
-    v_excite) clipped at 0 (v noise 1e-4, v_excite 3e-4); mean and covariance equal the
+    v_excite) clipped at 0 (v noise 1e-4, v_excite 3e-4), v and sd(v) after this sample's v
+    measurement (posterior False: the predicted ones); mean and covariance equal the
     sequential Joseph form (I - B K H) P (I - B K H)^T + B K R K^T B, B = diag(1, 1, 1, e, e),
     in numpy. With adaptive R too (R adapts after each channel's update: the same x and P; the
     adaptation once overwrote e with the delta residual, and the node, whose noise defaults to
@@ -378,7 +380,7 @@ def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partia
     m = material('material_4')
     pm = replace(ProcessModel.lugre(m, m.c_n), b2=500.0, n_params=2)
     std = np.array([1e-5, 1e-4])
-    f = ContactEKF(pm, ('delta', 'v'), noise_std=std, adaptive_R=adaptive_R)
+    f = ContactEKF(pm, ('delta', 'v'), noise_std=std, adaptive_R=adaptive_R, excitation_posterior=posterior)
     rng = np.random.default_rng(3)
     A = np.array([1e-5, 3e-5, 1e-4, 0.3, 0.3])[:, None] * rng.normal(size=(5, 5))
     P0 = A @ A.T + np.diag([1e-11, 1e-10, 1e-9, 0.01, 0.01])
@@ -387,7 +389,11 @@ def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partia
     f._t_since_reset = 1.0                     # past the start-up gate
     y = np.array([1e-3 + 2e-5, v - 1.5e-4])
     f.correct(y, 0.01)
-    e = min(1.0, max(0.0, abs(v) - 3.0 * math.sqrt(P0[1, 1])) / 3e-4)
+    v_gate, p_gate = v, P0[1, 1]
+    if posterior:      # the scalar update of v alone, with the R before this sample
+        gain = P0[1, 1] / (P0[1, 1] + std[1] ** 2)
+        v_gate, p_gate = v + gain * (y[1] - v), P0[1, 1] * (1.0 - gain)
+    e = min(1.0, max(0.0, abs(v_gate) - 3.0 * math.sqrt(p_gate)) / 3e-4)
     assert (0.0 < e < 1.0) == partial
     B = np.diag([1.0, 1.0, 1.0, e, e])
     x, P = x0.copy(), P0.copy()
@@ -403,6 +409,25 @@ def test_partial_update_of_theta_is_the_joseph_form_of_the_scaled_gain(v, partia
     np.testing.assert_allclose(np.array(f.P), P, rtol=1e-7, atol=1e-12 * np.abs(P).max())
     if e == 0.0:
         assert f.x[3:] == [0.1, -0.2] and np.allclose(np.array(f.P)[3:, 3:], P0[3:, 3:], rtol=1e-12)
+
+
+@pytest.mark.parametrize('name', ['material_5', 'material_9', 'outside_3'])
+def test_a_wide_damping_prior_is_still_identified(name):
+    """The partial update's gate reads the velocity after this sample's v measurement. On the
+    prediction alone, the damping's own uncertainty (c_prior_std 1.0, the prior 2x c_n) made the
+    velocity look insignificant in the very transients that identify the damping: c stayed at the
+    prior or ran to the bound (measured 49 %, 100 %, 100 % off from 2.5 s); now 0.30-0.34 %, as
+    with the default prior spread 0.3."""
+    m = material(name)
+    s, std = stream(name, t_end=5.0, dt=0.01, forcing=ONSET_PUSH)
+    err = {}
+    for posterior in (True, False):
+        f = ContactEKF(ProcessModel.lugre(m, 2.0 * m.c_n, c_prior_std=1.0), ('delta', 'v'),
+                       noise_std=std[:2], excitation_posterior=posterior)
+        out = run_filter(f, s.t, s.f_ext, s.measured)
+        err[posterior] = np.max(np.abs(out['c'][s.t >= 2.5] / m.c_n - 1.0))
+    assert err[True] < 0.01
+    assert err[False] > 0.2
 
 
 @pytest.mark.parametrize('excitation_update', [True, False])

@@ -26,8 +26,8 @@ Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
 Measurement: any subset of (delta, v, z), diagonal R (given, or adapted online:
 observer.adaptive_noise), as sequential scalar updates (exact for this linear H; the sum of the scalar
 normalised innovations is the joint NIS). The theta rows take a partial (Schmidt) update scaled by
-the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of the predicted velocity beyond 3 sd
-of its own estimate (v_excite as for the random walk, ProcessNoise.excitation):
+the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of the velocity beyond 3 sd of its own
+estimate (v_excite as for the random walk, ProcessNoise.excitation):
 x_theta += e K_theta nu, P_theta,theta -= e (2 - e) K_theta K_theta^T S, the rest in full. This
 is the Joseph-form covariance of the gain diag(1, 1, 1, e, ...) K, so P stays consistent for any
 e. A sample whose velocity is within the noise says nothing about the damping, but a linearised
@@ -37,6 +37,15 @@ in the first two samples after the reset, where v is one raw sample (the UKF: 0.
 the onset that followed drove the effect's scale to its bound (validation set,
 step00/outside_8/s0.02/quadratic: c 133 % off, F_n 0.20x raw; with the partial update 1.7 % and
 0.0023x). `excitation_update=False` gives the full update.
+The gate reads v and sd(v) after this sample's v measurement (the scalar update of v alone, with
+the R before it; the predicted ones when v is not measured or missing). On the prediction alone
+(`excitation_posterior=False`, before 2026-12-24) a wide damping prior closed the gate in the
+transients that identify the damping, because the damping's own uncertainty then dominates the
+predicted sd(v): with c_prior_std 1.0 and the prior 2x c_n, c ended 49-100 % off on material_5,
+material_9 and outside_3 (now 0.30-0.34 %), and up to 84x off on the validation set's outside
+materials. At rest the two agree (test_measurement_noise_at_rest_leaves_the_damping_prior); a gate
+on the velocity given theta (the Schur complement) did not: on a stiff material at rest a noise
+excursion of v makes its own damping sensitivity, and the gate opened.
 Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement, keeping theta),
 a Huber-type gate in the first 0.2 s after a reset.
 """
@@ -68,7 +77,8 @@ class ContactEKF:
                  tau_R: float = 2.0, theta0=0.0, force_interp: str = 'cubic',
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
                  excitation_update: bool = True, noise_estimator: str = 'innovation',
-                 warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT):
+                 warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT,
+                 excitation_posterior: bool = True):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]
@@ -100,6 +110,8 @@ class ContactEKF:
         self.gate2 = None if gate is None else float(gate) ** 2
         self.gate_time = float(gate_time)
         self.excitation_update = bool(excitation_update)
+        self.excitation_posterior = bool(excitation_posterior)
+        self._r_v = self.channels.index('v') if 'v' in self.channels else None
         self.resets = 0
         self.x = self.P = None
         self._t_since_reset = 0.0
@@ -312,7 +324,13 @@ class ContactEKF:
         # from the part of |v| beyond 3 sd of its estimate (after a reset v is one raw sample)
         e = 1.0
         if self.excitation_update:
-            e = ProcessNoise.excitation(max(0.0, abs(x[1]) - 3.0 * math.sqrt(max(P[1][1], 0.0))),
+            v, pvv = x[1], P[1][1]
+            yv = y[self._r_v] if self.excitation_posterior and self._r_v is not None else None
+            if yv is not None and yv == yv:
+                # the velocity after this sample's v measurement (module docstring)
+                r = self.R[self._r_v]
+                v, pvv = v + pvv / (pvv + r) * (yv - v), pvv * r / (pvv + r)
+            e = ProcessNoise.excitation(max(0.0, abs(v) - 3.0 * math.sqrt(max(pvv, 0.0))),
                                         self.v_excite)
         w_th = e * (2.0 - e)
         for j, i in enumerate(self.idx):
