@@ -1,6 +1,7 @@
 """observer.ekf: the EKF converges on LuGre streams, its transition matrix is the exact Jacobian
 of its discrete map, any dt works, channels and R are configurable, the outputs are consistent,
 and the UKF comparison on an abrupt start."""
+import functools
 import math
 from dataclasses import replace
 
@@ -316,19 +317,26 @@ def test_the_damping_walk_does_not_widen_its_covariance_at_rest(rw_excitation, g
     assert share == pytest.approx(1.0 if grows else 0.5)
 
 
-def test_a_staircase_keeps_f_t_better_when_the_walk_pauses_in_the_dwells():
-    """A staircase of the held-out observer evaluation (step01, material_1, sigma 0.01, LuGre
-    data), the filter with the true model adapting c from the truth (the damping floor): with the
-    walk always on, c wanders in the dwells and z, frozen at v = 0, keeps the error (F_t 0.68x
-    raw); with the dwell-aware walk 0.43x. The damping stays within 0.5 % either way."""
-    from contact_estimator.observer.baselines import truth_process_model
+@functools.lru_cache(maxsize=1)
+def _held_out_staircase():
+    """(stream, true F_t, raw F_t MAE) of the held-out evaluation's step01/material_1/s0.01/none."""
     from contact_estimator.observer.evalset import build_cases, eval_config, simulate_cases
     cfg = eval_config()
     name = 'step01/material_1/s0.01/none'
     es = simulate_cases([c for c in build_cases(cfg) if c.name == name], cfg)[name]
     s = es.series
     truth = s.material.sigma0 * s.true_state[:, 2]
-    raw = np.mean(np.abs(s.material.sigma0 * s.measured[:, 2] - truth))
+    return es, truth, np.mean(np.abs(s.material.sigma0 * s.measured[:, 2] - truth))
+
+
+def test_a_staircase_keeps_f_t_better_when_the_walk_pauses_in_the_dwells():
+    """A staircase of the held-out observer evaluation (step01, material_1, sigma 0.01, LuGre
+    data), the filter with the true model adapting c from the truth (the damping floor): with the
+    walk always on, c wanders in the dwells and z, frozen at v = 0, keeps the error (F_t 0.68x
+    raw); with the dwell-aware walk 0.43x. The damping stays within 0.5 % either way."""
+    from contact_estimator.observer.baselines import truth_process_model
+    es, truth, raw = _held_out_staircase()
+    s = es.series
     ft, c_err = {}, {}
     for rw_excitation in (0.0, 3.0):
         pm = replace(truth_process_model(s.material, es.case.effect), c_prior_std=0.3)
@@ -348,13 +356,8 @@ def test_f_t_on_a_staircase_needs_the_damping_within_a_tenth_of_a_percent():
     F_t <= 0.3x raw with c exact (0.115x), but not with c pinned 0.1 % low (0.89x), and 0.3 % off
     gives 2.3-2.4x; the stream identifies c online only to 0.19 % (every adapting filter 0.42-0.48x)."""
     from contact_estimator.observer.baselines import truth_process_model
-    from contact_estimator.observer.evalset import build_cases, eval_config, simulate_cases
-    cfg = eval_config()
-    name = 'step01/material_1/s0.01/none'
-    es = simulate_cases([c for c in build_cases(cfg) if c.name == name], cfg)[name]
+    es, truth, raw = _held_out_staircase()
     s = es.series
-    truth = s.material.sigma0 * s.true_state[:, 2]
-    raw = np.mean(np.abs(s.material.sigma0 * s.measured[:, 2] - truth))
     pm = replace(truth_process_model(s.material, es.case.effect), c_prior_std=1e-9)
     ft = {}
     for off in (0.0, -0.001, -0.003, 0.003):
