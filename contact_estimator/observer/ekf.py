@@ -37,15 +37,7 @@ in the first two samples after the reset, where v is one raw sample (the UKF: 0.
 the onset that followed drove the effect's scale to its bound (validation set,
 step00/outside_8/s0.02/quadratic: c 133 % off, F_n 0.20x raw; with the partial update 1.7 % and
 0.0023x). `excitation_update=False` gives the full update.
-The gate reads v and sd(v) after this sample's v measurement (the scalar update of v alone, with
-the R before it; the predicted ones when v is not measured or missing). On the prediction alone
-(`excitation_posterior=False`, before 2026-12-24) a wide damping prior closed the gate in the
-transients that identify the damping, because the damping's own uncertainty then dominates the
-predicted sd(v): with c_prior_std 1.0 and the prior 2x c_n, c ended 49-100 % off on material_5,
-material_9 and outside_3 (now 0.30-0.34 %), and up to 84x off on the validation set's outside
-materials. At rest the two agree (test_measurement_noise_at_rest_leaves_the_damping_prior); a gate
-on the velocity given theta (the Schur complement) did not: on a stiff material at rest a noise
-excursion of v makes its own damping sensitivity, and the gate opened.
+The gate reads v after this sample's v measurement (observer.process.excited_share).
 Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement, keeping theta),
 a Huber-type gate in the first 0.2 s after a reset.
 """
@@ -57,7 +49,7 @@ import numpy as np
 from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT, NoiseAdapter, Warmup, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
-from contact_estimator.observer.process import ProcessModel, ProcessNoise
+from contact_estimator.observer.process import ProcessModel, ProcessNoise, excited_share
 
 CHANNELS = ('delta', 'v', 'z')
 MAX_SUB = 256
@@ -324,14 +316,8 @@ class ContactEKF:
         # from the part of |v| beyond 3 sd of its estimate (after a reset v is one raw sample)
         e = 1.0
         if self.excitation_update:
-            v, pvv = x[1], P[1][1]
-            yv = y[self._r_v] if self.excitation_posterior and self._r_v is not None else None
-            if yv is not None and yv == yv:
-                # the velocity after this sample's v measurement (module docstring)
-                r = self.R[self._r_v]
-                v, pvv = v + pvv / (pvv + r) * (yv - v), pvv * r / (pvv + r)
-            e = ProcessNoise.excitation(max(0.0, abs(v) - 3.0 * math.sqrt(max(pvv, 0.0))),
-                                        self.v_excite)
+            jv = self._r_v if self.excitation_posterior else None
+            e = excited_share(x[1], P[1][1], self.v_excite, *((y[jv], self.R[jv]) if jv is not None else ()))
         w_th = e * (2.0 - e)
         for j, i in enumerate(self.idx):
             yj = y[j]

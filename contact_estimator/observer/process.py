@@ -197,6 +197,24 @@ class ProcessNoise:
         return qf / model.mass ** 2, (self.kappa_z * model.v_s) ** 2, self.rw_theta ** 2
 
 
+def excited_share(v: float, p_vv: float, speed: float, y_v: Optional[float] = None,
+                  r_v: float = 0.0) -> float:
+    """The share e of the EKF's partial damping update (observer.ekf): min(1, max(0, |v| - 3 sd(v))
+    / speed), with v and sd(v) after this sample's v measurement y_v of variance r_v (the scalar
+    update of v alone; the predicted ones when y_v is None or NaN).
+
+    On the prediction alone (ContactEKF(excitation_posterior=False), before 2026-12-24) a wide
+    damping prior closed the gate in the transients that identify the damping, because the
+    damping's own uncertainty then dominates the predicted sd(v): with c_prior_std 1.0 and the
+    prior 2x c_n, c ended 49-100 % off on material_5, material_9 and outside_3 (now 0.30-0.34 %),
+    and up to 84x off on the validation set's outside materials. At rest the two agree; a gate on
+    the velocity given theta (the Schur complement) did not: on a stiff material at rest a noise
+    excursion of v makes its own damping sensitivity, and the gate opened."""
+    if y_v is not None and y_v == y_v:
+        v, p_vv = v + p_vv / (p_vv + r_v) * (y_v - v), p_vv * r_v / (p_vv + r_v)
+    return ProcessNoise.excitation(max(0.0, abs(v) - 3.0 * math.sqrt(max(p_vv, 0.0))), speed)
+
+
 # Start guesses of the measurement noise for adaptive R, as shares of each channel's scale
 # (f_ref / k, f_ref / sqrt(k m), v_s). Chosen on the validation set (config/observer_val.yaml, the
 # learned observer; 2026-12-24): an underestimate of the delta noise is what hurts. At 0.1 % (the
