@@ -102,8 +102,8 @@ class ContactEKF:
         self.gate2 = None if gate is None else float(gate) ** 2
         self.gate_time = float(gate_time)
         self.excitation_update = bool(excitation_update)
-        self.excitation_posterior = bool(excitation_posterior)
-        self._r_v = self.channels.index('v') if 'v' in self.channels else None
+        # the channel whose measurement the partial update's gate reads (None: the prediction)
+        self._gate_v = self.channels.index('v') if excitation_posterior and 'v' in self.channels else None
         self.resets = 0
         self.x = self.P = None
         self._t_since_reset = 0.0
@@ -316,8 +316,9 @@ class ContactEKF:
         # from the part of |v| beyond 3 sd of its estimate (after a reset v is one raw sample)
         e = 1.0
         if self.excitation_update:
-            jv = self._r_v if self.excitation_posterior else None
-            e = excited_share(x[1], P[1][1], self.v_excite, *((y[jv], self.R[jv]) if jv is not None else ()))
+            jv = self._gate_v
+            y_v, r_v = (y[jv], self.R[jv]) if jv is not None else (None, 0.0)
+            e = excited_share(x[1], P[1][1], self.v_excite, y_v, r_v)
         w_th = e * (2.0 - e)
         for j, i in enumerate(self.idx):
             yj = y[j]
