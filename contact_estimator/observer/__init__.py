@@ -7,10 +7,11 @@ from contact_estimator.observer.adaptive_noise import NoiseAdapter
 from contact_estimator.observer.ekf import CHANNELS, ContactEKF, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_step
 from contact_estimator.observer.nis import NISMonitor, chi2_quantile, first_alarm, window_flags
+from contact_estimator.observer.prior_check import PriorCheck
 from contact_estimator.observer.process import (BASIS_NAMES, ProcessModel, ProcessNoise, initial_noise_guess,
                                                 residual_basis)
 from contact_estimator.observer.ukf import ContactUKF
 
 __all__ = ['BASIS_NAMES', 'CHANNELS', 'ContactEKF', 'ContactUKF', 'Estimate', 'ForceInterpolator',
-           'NISMonitor', 'NoiseAdapter', 'ProcessModel', 'ProcessNoise', 'chi2_quantile', 'first_alarm',
+           'NISMonitor', 'NoiseAdapter', 'PriorCheck', 'ProcessModel', 'ProcessNoise', 'chi2_quantile', 'first_alarm',
            'initial_noise_guess', 'residual_basis', 'run_filter', 'window_flags', 'z_step']

@@ -30,16 +30,14 @@ the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of the velocity beyo
 estimate (v_excite as for the random walk, ProcessNoise.excitation):
 x_theta += e K_theta nu, P_theta,theta -= e (2 - e) K_theta K_theta^T S, the rest in full. This
 is the Joseph-form covariance of the gain diag(1, 1, 1, e, ...) K, so P stays consistent for any
-e. A sample whose velocity is within the noise says nothing about the damping, but a linearised
-update reads the measured noise as motion: before contact (F = 0, v = 0) the full update had cut
-sd(theta1) from 0.30 to 0.10 with a theta1-theta2 correlation of -0.89 within 0.9 s, most of it
-in the first two samples after the reset, where v is one raw sample (the UKF: 0.16 and -0.47);
-the onset that followed drove the effect's scale to its bound (validation set,
-step00/outside_8/s0.02/quadratic: c 133 % off, F_n 0.20x raw; with the partial update 1.7 % and
-0.0023x). `excitation_update=False` gives the full update.
-The gate reads v after this sample's v measurement (observer.process.excited_share).
-Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement, keeping theta),
-a Huber-type gate in the first 0.2 s after a reset.
+e. A linearised update reads the measured noise within which v lies as motion: at rest before
+contact the full update had cut sd(theta1) from 0.30 to 0.10 (theta1-theta2 correlation -0.89;
+the UKF: 0.16, -0.47), and the onset then drove the effect's scale to its bound (validation set,
+step00/outside_8/s0.02/quadratic: c 133 % off; partial update 1.7 %). `excitation_update=False`
+gives the full update. The gate reads v after this sample's v measurement (process.excited_share).
+A prior the first contact contradicts is re-centred once (observer.prior_check; recentre=False:
+off). Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement, keeping
+theta), a Huber-type gate in the first 0.2 s after a reset.
 """
 import math
 from typing import Optional, Sequence
@@ -49,6 +47,7 @@ import numpy as np
 from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT, NoiseAdapter, Warmup, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
+from contact_estimator.observer.prior_check import PriorCheck
 from contact_estimator.observer.process import ProcessModel, ProcessNoise, excited_share
 
 CHANNELS = ('delta', 'v', 'z')
@@ -70,7 +69,7 @@ class ContactEKF:
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
                  excitation_update: bool = True, noise_estimator: str = 'innovation',
                  warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT,
-                 excitation_posterior: bool = True):
+                 excitation_posterior: bool = True, recentre: bool = True):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]
@@ -104,8 +103,8 @@ class ContactEKF:
         self.excitation_update = bool(excitation_update)
         # the channel whose measurement the partial update's gate reads (None: the prediction)
         self._gate_v = self.channels.index('v') if excitation_posterior and 'v' in self.channels else None
-        self.resets = 0
-        self.x = self.P = None
+        self.check = PriorCheck() if recentre else PriorCheck(window=None)
+        self.resets, self.x, self.P = 0, None, None
         self._t_since_reset = 0.0
 
     # --- initialisation --------------------------------------------------------------------
@@ -142,6 +141,7 @@ class ContactEKF:
         self.P = [[var[i] if i == j else 0.0 for j in range(self.n)] for i in range(self.n)]
         self._force.reset()
         self._t_since_reset = 0.0
+        self.check.start()
         self.warm.start(y if x0 is None else None)       # the warm-up (adaptive_noise)
 
     # --- time update -----------------------------------------------------------------------
@@ -372,9 +372,8 @@ class ContactEKF:
         return Estimate(fn, ft, s_fn, s_ft, margin, s_m, p_adm, c, s_c, eff, s_eff, nis, n)
 
     def update(self, dt: float, f_prev: float, f_now: float, y) -> Estimate:
-        """One sample: propagate over dt with F_ext from f_prev to f_now, then correct with y.
-        The first call starts from y (dt and the forces unused);
-        later, a dt that is not finite and > 0 or a non-finite force is refused (ValueError, state kept)."""
+        """One sample: propagate over dt with F_ext from f_prev to f_now, then correct with y. The
+        first call starts from y; later a dt not finite and > 0 or a non-finite force is refused."""
         if self.x is None:
             self.reset(y)
             return self.outputs()
@@ -382,6 +381,7 @@ class ContactEKF:
             raise ValueError(f'ContactEKF.update: dt must be finite and > 0 and the forces finite, '
                              f'got dt={dt!r}, f_prev={f_prev!r}, f_now={f_now!r}')
         self.warm.record(self.x[3:], dt, f_prev, f_now, y)
+        self.check.record(self, dt, f_prev, f_now, y)
         fm = self._force.mid(dt, f_prev, f_now)
         self._t_since_reset += dt
         self.predict(dt, f_prev, f_now, fm)
@@ -395,4 +395,6 @@ class ContactEKF:
         nis, n = self.correct(y, dt)
         if self.warm.due:
             return rerun_warmup(self)
+        if self.check.due(self):
+            return self.check.rerun(self)
         return self.outputs(nis, n)
