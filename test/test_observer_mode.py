@@ -192,3 +192,24 @@ def test_the_noise_estimator_parameters_reach_the_filter():
         observer_settings(dict(p, noise_warmup=-1))
     with pytest.raises(ValueError, match='parameter noise_guess_weight out of range'):
         observer_settings(dict(p, noise_guess_weight=0.0))
+
+
+def test_the_prior_check_parameter_reaches_the_filter():
+    """prior_check_sd (node parameter): a c_prior 4x c_n of the stream is re-centred once into the
+    contact, and the damping estimate differs from the run without the check (0 = off); a negative
+    value is refused naming the parameter."""
+    from contact_estimator.ros.estimator_params import PARAM_BY_NAME, observer_settings
+    s, std = stream('material_3', forcing=SHIFT, t_end=2.0, seed=7)
+    p = {q.name: q.default for q in PARAM_BY_NAME.values()}
+    runs = {}
+    for k_sd in (2.0, 0.0):
+        settings = observer_settings(dict(p, noise_delta=float(std[0]), noise_v=float(std[1]),
+                                          c_prior=4.0 * s.material.c_n, prior_check_sd=k_sd))
+        mode = ObserverMode(ClassicalPrior(), settings)
+        runs[k_sd] = [e.obs.c for e in _feed(mode, s, 'state_first')]
+        f = mode.filter
+        assert f.check.recentred == (1 if k_sd else 0)
+        assert (f.check.window is None) == (k_sd == 0) and (not k_sd or f.check.k_sd == k_sd)
+    assert runs[2.0] != runs[0.0]
+    with pytest.raises(ValueError, match='parameter prior_check_sd out of range'):
+        observer_settings(dict(p, prior_check_sd=-1.0))

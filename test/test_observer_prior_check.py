@@ -26,7 +26,7 @@ def test_a_far_prior_ends_where_a_near_one_does(seed):
     after = s.t >= 2.5
     near, f_near = _c(s, std, 1.3)
     far, f_far = _c(s, std, 4.25)
-    far_off, _ = _c(s, std, 4.25, recentre=False)
+    far_off, _ = _c(s, std, 4.25, prior_check_sd=0)
     assert f_far.check.recentred == 1 and f_far.check.last_distance > 4.5
     assert f_near.check.recentred == 0 and f_near.check.last_distance < 1.0
     gap = lambda c: np.max(np.abs(c[after] / near[after] - 1.0))
@@ -37,7 +37,7 @@ def test_a_far_prior_ends_where_a_near_one_does(seed):
 def test_a_prior_that_fits_is_never_touched():
     s, std = stream(OFF_TREND, sigma=0.02, seed=0, t_end=5.0, forcing=ONSET_PUSH)
     f = ContactEKF(ProcessModel.lugre(OFF_TREND, 1.3 * OFF_TREND.c_n), noise_std=std[:2])
-    g = ContactEKF(ProcessModel.lugre(OFF_TREND, 1.3 * OFF_TREND.c_n), noise_std=std[:2], recentre=False)
+    g = ContactEKF(ProcessModel.lugre(OFF_TREND, 1.3 * OFF_TREND.c_n), noise_std=std[:2], prior_check_sd=0)
     a, b = run_filter(f, s.t, s.f_ext, s.measured), run_filter(g, s.t, s.f_ext, s.measured)
     assert f.check.recentred == 0 and f.check.t_onset is not None
     assert all(np.array_equal(a[k], b[k], equal_nan=True) for k in a)
@@ -52,7 +52,7 @@ def test_the_rerun_is_the_filter_started_with_the_recentred_prior(adaptive_R):
     s, std = stream(OFF_TREND, sigma=0.02, seed=1, t_end=4.0, forcing=ONSET_PUSH)
     c, f = _c(s, std, 4.25, adaptive_R=adaptive_R)
     assert f.check.recentred == 1
-    c_fresh, g = _c(s, std, 4.25, adaptive_R=adaptive_R, recentre=False, theta0=f.theta0)
+    c_fresh, g = _c(s, std, 4.25, adaptive_R=adaptive_R, prior_check_sd=0, theta0=f.theta0)
     i = np.searchsorted(s.t, 1.1)       # onset at the contact (0.5 s), the check 0.5 s later
     assert np.max(np.abs(c[i:] / c_fresh[i:] - 1.0)) < 1e-4      # far start: 3e-3 apart
     assert np.allclose(f.x, g.x, rtol=1e-4, atol=1e-9)

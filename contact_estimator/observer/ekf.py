@@ -35,7 +35,7 @@ contact the full update had cut sd(theta1) from 0.30 to 0.10 (theta1-theta2 corr
 the UKF: 0.16, -0.47), and the onset then drove the effect's scale to its bound (validation set,
 step00/outside_8/s0.02/quadratic: c 133 % off; partial update 1.7 %). `excitation_update=False`
 gives the full update. The gate reads v after this sample's v measurement (process.excited_share).
-A prior the first contact contradicts is re-centred once (observer.prior_check; recentre=False:
+A prior the first contact contradicts is re-centred once (observer.prior_check; prior_check_sd=0:
 off). Safeguards: |theta| <= log 20, a divergence guard (restart from the measurement, keeping
 theta), a Huber-type gate in the first 0.2 s after a reset.
 """
@@ -69,7 +69,7 @@ class ContactEKF:
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
                  excitation_update: bool = True, noise_estimator: str = 'innovation',
                  warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT,
-                 excitation_posterior: bool = True, recentre: bool = True):
+                 excitation_posterior: bool = True, prior_check_sd: float = 2.0):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]
@@ -103,7 +103,7 @@ class ContactEKF:
         self.excitation_update = bool(excitation_update)
         # the channel whose measurement the partial update's gate reads (None: the prediction)
         self._gate_v = self.channels.index('v') if excitation_posterior and 'v' in self.channels else None
-        self.check = PriorCheck() if recentre else PriorCheck(window=None)
+        self.check = PriorCheck(k_sd=prior_check_sd) if prior_check_sd else PriorCheck(window=None)
         self.resets, self.x, self.P = 0, None, None
         self._t_since_reset = 0.0
 

@@ -61,6 +61,10 @@ PARAMS = [
     Param('c_prior', 0.0, 'float',
           'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
     Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
+    Param('prior_check_sd', 2.0, 'float',
+          'observer: 0.5 s after the damping starts to be learned, a prior more than this many prior sd '
+          'from the estimate is re-centred on it once and the contact so far filtered again (a learned '
+          'prior far off for a material off the table; 0 = off)'),
     Param('damping_walk', 0.001, 'float',
           'observer: random walk of log(c) [1/sqrt(s)]: how fast the damping may drift (0 = constant)'),
     Param('damping_walk_excitation', 3.0, 'float',
@@ -145,4 +149,4 @@ def observer_settings(p: dict) -> ObserverSettings:
     return ObserverSettings(tuple(p['observer_channels']), {c: p[f'noise_{c}'] for c in ('delta', 'v', 'z')},
                             p['c_prior'], p['c_prior_std'], p['nis_window'], p['nis_alpha'], restart,
                             p['damping_walk'], p['damping_walk_excitation'], p['noise_estimator'],
-                            p['noise_warmup'], p['noise_guess_weight'])
+                            p['noise_warmup'], p['noise_guess_weight'], p['prior_check_sd'])

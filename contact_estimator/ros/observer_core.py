@@ -179,6 +179,7 @@ class ObserverSettings:
     noise_estimator: str = 'innovation'       # observer.adaptive_noise.ESTIMATORS
     noise_warmup: int = 30                    # ContactEKF warmup (adaptive noise only)
     noise_guess_weight: float = GUESS_WEIGHT  # observer.adaptive_noise.NoiseAdapter guess_weight
+    prior_check_sd: float = 2.0               # observer.prior_check.PriorCheck k_sd (0 = off)
 
     def __post_init__(self):
         ch = tuple(self.channels)
@@ -192,7 +193,8 @@ class ObserverSettings:
                   ('nis_window', self.nis_window > 0), ('nis_alpha', 0 < self.nis_alpha < 1),
                   ('damping_walk', self.damping_walk >= 0),
                   ('damping_walk_excitation', self.damping_walk_excitation >= 0),
-                  ('noise_guess_weight', self.noise_guess_weight > 0))
+                  ('noise_guess_weight', self.noise_guess_weight > 0),
+                  ('prior_check_sd', self.prior_check_sd >= 0))
         if self.noise_estimator not in ESTIMATORS:
             raise ValueError(f'parameter noise_estimator must be one of {list(ESTIMATORS)}, '
                              f'got {self.noise_estimator!r}')
@@ -260,7 +262,8 @@ class ObserverMode:
         pm = self.prior.process_model(material, s.c_prior, s.c_prior_std)
         self.filter = ContactEKF(pm, s.channels, noise_std=s.noise_std(pm), adaptive_R=s.adaptive,
                                  noise=s.process_noise(), noise_estimator=s.noise_estimator,
-                                 warmup=s.noise_warmup, noise_guess_weight=s.noise_guess_weight)
+                                 warmup=s.noise_warmup, noise_guess_weight=s.noise_guess_weight,
+                                 prior_check_sd=s.prior_check_sd)
         self._material = material
         self.reset()
 
