@@ -139,6 +139,16 @@ def test_the_reachable_verdict_excuses_only_failures_at_the_floor():
     vs = next(x for x in TARGETS if x.key == 'vs_ekf_lugre')      # no floor: every failure is own
     r = dict(base, case='c', learned_fn_mae=2.0, ekf_lugre_fn_mae=1.0)
     assert check(vs, [r])['verdict_reachable'] == 'FAIL'
+    # a comparison's adapting floor: the true model adapting the damping, as a ratio to the same
+    # estimator; above the limit with the learned within 1.1x of it excuses the failure
+    vs = next(x for x in TARGETS if x.key == 'vs_ekf_effect')
+    r = dict(base, world='quadratic', case='c', learned_fn=0.03, learned_fn_mae=0.68, ekf_lugre_fn_mae=1.0,
+             ekf_true_adapt_fn_mae=0.66)
+    res = check(vs, [r])
+    assert res['verdict'] == 'FAIL' and res['verdict_reachable'] == 'PASS'
+    assert res['fails_floor_adapt_above_limit'] == 1
+    assert check(vs, [dict(r, ekf_true_adapt_fn_mae=0.45)])['own_fails'] == ['c']    # floor within
+    assert check(vs, [dict(r, ekf_true_adapt_fn_mae=0.6)])['own_fails'] == ['c']     # 0.68 > 1.1 x 0.6
 
 
 def test_evaluation_set_is_deterministic_and_shifted():

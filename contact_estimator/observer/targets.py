@@ -14,7 +14,12 @@ material has to identify the damping online, and on a staircase F_t with z unmea
 measured on the three step failures of both sets (2026-12-24), the true-c EKF gives 0.02-0.17x
 raw with c at the truth, 0.54-0.89x with c pinned 0.1 % low, 0.25-0.78x 0.1 % high and 1.0-2.4x
 0.3 % off; every adapting filter tried (this EKF, its full update, the UKF), started at the truth,
-stays at 0.32-0.76x, with c within 0.19-0.34 % from 2.5 s.
+stays at 0.32-0.76x, with c within 0.19-0.34 % from 2.5 s. The comparisons between two
+estimators (learned against the classical EKF or the LS fit) have it too, as the same ratio of the
+adapting true model: on the validation set's multisine04/outside_6/s0.01/hunt_crossley the learned
+F_n is 0.684x the classical EKF's, the adapting true model 0.667x (the learned at 1.03x of it);
+where the true model identifying the damping online does not reach the bar, no observer that has
+to identify it does.
 
 Two verdicts, both reported: `verdict` is the strict one (every case within the limit);
 `verdict_reachable` is PASS when every failing case is floor-limited (a floor above the limit
@@ -84,11 +89,14 @@ TARGETS = (
     Target('damping', 'damping estimate within 2 % from 2 s after contact, every material',
            _get('learned_cmax'), 0.02, ALL, _get('ekf_true_adapt_cmax'), True),
     Target('vs_ekf_lugre', 'learned F_n MAE <= 1.1x the classical LuGre EKF, LuGre data',
-           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 1.1, LUGRE, size=_get('learned_fn')),
+           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 1.1, LUGRE, size=_get('learned_fn'),
+           floor_adapt=_ratio('ekf_true_adapt_fn_mae', 'ekf_lugre_fn_mae')),
     Target('vs_ekf_effect', 'learned F_n MAE <= 0.5x the classical LuGre EKF, effect on',
-           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 0.5, EFFECT, size=_get('learned_fn')),
+           _ratio('learned_fn_mae', 'ekf_lugre_fn_mae'), 0.5, EFFECT, size=_get('learned_fn'),
+           floor_adapt=_ratio('ekf_true_adapt_fn_mae', 'ekf_lugre_fn_mae')),
     Target('vs_ls_effect', 'learned F_n MAE <= 0.5x the least-squares fit + simulation, effect on',
-           _ratio('learned_fn_mae', 'ls_sim_fn_mae'), 0.5, EFFECT, size=_get('learned_fn')),
+           _ratio('learned_fn_mae', 'ls_sim_fn_mae'), 0.5, EFFECT, size=_get('learned_fn'),
+           floor_adapt=_ratio('ekf_true_adapt_fn_mae', 'ls_sim_fn_mae')),
 )
 # The first three bars again for the learned observer as the node runs it by default: the noise
 # not given but estimated online (evaluation's `learned_auto`).
