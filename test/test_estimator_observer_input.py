@@ -18,27 +18,38 @@ T0 = 1_800_000_000_000_000_000
 MS = 1_000_000
 
 
-@pytest.fixture(scope='module')
-def observer_node(ros_env):
-    import rclpy
-    from rclpy.context import Context
+def _make_node(ctx, **extra):
     from rclpy.parameter import Parameter
 
     from contact_estimator.ros.estimator_node import ContactEstimatorNode
-    ctx = Context()
-    rclpy.init(context=ctx)
-    overrides = [Parameter(k, value=v) for k, v in (
+    values = dict((
         ('material', 'material_5'), ('input_topic', '/obsin/state'), ('force_topic', '/obsin/force'),
         ('wrench_topic', '/obsin/wrench'), ('admissibility_topic', '/obsin/adm'), ('state_topic', '/obsin/st'),
         ('wrench_sigma_topic', '/obsin/sigma'), ('observer_topic', '/obsin/obs'),
         ('diagnostics_topic', '/obsin/diag'), ('noise_delta', 1e-4), ('noise_v', 1e-3),
-        ('force_max_age', 0.055))]
-    node = ContactEstimatorNode(context=ctx, parameter_overrides=overrides)
+        ('force_max_age', 0.055)), **extra)
+    return ContactEstimatorNode(context=ctx, parameter_overrides=[Parameter(k, value=v) for k, v in values.items()])
+
+
+@pytest.fixture(scope='module')
+def ros_context(ros_env):
+    import rclpy
+    from rclpy.context import Context
+    ctx = Context()
+    rclpy.init(context=ctx)
+    try:
+        yield ctx
+    finally:
+        ctx.try_shutdown()
+
+
+@pytest.fixture(scope='module')
+def observer_node(ros_context):
+    node = _make_node(ros_context)
     try:
         yield node
     finally:
         node.destroy_node()
-        ctx.try_shutdown()
 
 
 def _reset(node):
@@ -77,6 +88,7 @@ def test_bad_force_messages_are_counted_and_the_held_force_stays(observer_node):
     vals.update(node.observer_values())
     assert vals['force_non_finite_messages'] >= 1 and vals['pending_samples'] == 0, vals
     assert abs(vals['damping'] / s.material.c_n - 1) < 0.05, vals
+    assert vals['damping_prior_recentred'] == 0, vals        # the table's c_n: the prior fits
 
 
 def test_a_state_whose_force_stopped_is_dropped_as_stale_force(observer_node):
@@ -109,3 +121,24 @@ def test_fuzz_force_callback_never_raises(observer_node, value, sec, nanosec, fr
     before = sum(observer_node.stats.counts.values()) + len(observer_node.sync.forces)
     observer_node.on_force(msg)
     assert sum(observer_node.stats.counts.values()) + len(observer_node.sync.forces) >= before
+
+
+def test_a_far_damping_prior_is_recentred_and_said_in_diagnostics(ros_context):
+    """c_prior 4x the stream's c_n (a material off the learned trend): the prior check re-centres it
+    once into the contact, the diagnostics say so with theta's distance in prior sd, and the damping
+    estimate ends near c_n; prior_check_sd 0 leaves it alone. Every sample is estimated."""
+    s, stamps = _stream(250)
+    for k_sd, recentred in ((2.0, 1), (0.0, 0)):
+        node = _make_node(ros_context, c_prior=4.0 * s.material.c_n, prior_check_sd=k_sd)
+        try:
+            for i in range(len(s.t)):
+                node.on_state(joint_state(int(stamps[i]), list(s.measured[i])))
+                node.on_force(wrench_stamped(int(stamps[i]), float(s.f_ext[i])))
+            vals = node.observer_values()
+            assert node.stats.estimated == len(s.t)
+            assert vals['damping_prior_recentred'] == recentred, vals
+            if recentred:
+                assert vals['damping_prior_conflict_sd'] > 4.0, vals
+                assert abs(vals['damping'] / s.material.c_n - 1) < 0.05, vals
+        finally:
+            node.destroy_node()

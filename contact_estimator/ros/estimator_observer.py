@@ -161,6 +161,11 @@ class ObserverIO:
         filt = getattr(mode, 'filter', None)
         if filt is not None:
             vals['damping_prior'] = float(f'{filt.model.c_prior:.6g}')
+            # the prior check (observer.prior_check): re-centrings, and theta's distance from the
+            # prior in prior sd when it was checked (a material off the learned trend)
+            vals['damping_prior_recentred'] = filt.check.recentred
+            if math.isfinite(filt.check.last_distance):
+                vals['damping_prior_conflict_sd'] = round(filt.check.last_distance, 3)
             vals['noise_std'] = ','.join(f'{c}={math.sqrt(r):.4g}' for c, r in zip(filt.channels, filt.R))
         if est is not None:
             o = est.obs
