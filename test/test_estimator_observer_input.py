@@ -32,24 +32,17 @@ def _make_node(ctx, **extra):
 
 
 @pytest.fixture(scope='module')
-def ros_context(ros_env):
+def observer_node(ros_env):
     import rclpy
     from rclpy.context import Context
     ctx = Context()
     rclpy.init(context=ctx)
-    try:
-        yield ctx
-    finally:
-        ctx.try_shutdown()
-
-
-@pytest.fixture(scope='module')
-def observer_node(ros_context):
-    node = _make_node(ros_context)
+    node = _make_node(ctx)
     try:
         yield node
     finally:
         node.destroy_node()
+        ctx.try_shutdown()
 
 
 def _reset(node):
@@ -123,13 +116,13 @@ def test_fuzz_force_callback_never_raises(observer_node, value, sec, nanosec, fr
     assert sum(observer_node.stats.counts.values()) + len(observer_node.sync.forces) >= before
 
 
-def test_a_far_damping_prior_is_recentred_and_said_in_diagnostics(ros_context):
+def test_a_far_damping_prior_is_recentred_and_said_in_diagnostics(rclpy_context):
     """c_prior 4x the stream's c_n (a material off the learned trend): the prior check re-centres it
     once into the contact, the diagnostics say so with theta's distance in prior sd, and the damping
     estimate ends near c_n; prior_check_sd 0 leaves it alone. Every sample is estimated."""
     s, stamps = _stream(250)
     for k_sd, recentred in ((2.0, 1), (0.0, 0)):
-        node = _make_node(ros_context, c_prior=4.0 * s.material.c_n, prior_check_sd=k_sd)
+        node = _make_node(rclpy_context, c_prior=4.0 * s.material.c_n, prior_check_sd=k_sd)
         try:
             for i in range(len(s.t)):
                 node.on_state(joint_state(int(stamps[i]), list(s.measured[i])))
