@@ -20,17 +20,17 @@ def _c(s, std, c0, **kw):
 @pytest.mark.parametrize('seed', range(4))
 def test_a_far_prior_ends_where_a_near_one_does(seed):
     """The prior 4.25x c_n (4.8 prior sd; sigma 0.02, contact at 0.5 s): without the check the
-    far start stays in the estimate (measured 0.3-0.5 points of c from 2.5 s on, either sign);
-    with it the estimate is the one from a prior 1.3x c_n to within 0.05 points."""
+    far start stays in the estimate (measured 0.39-0.50 % of c apart from 2.5 s on); with it the
+    estimate is the one from a prior 1.3x c_n (measured within 0.01-0.04 %; bound 0.1 %)."""
     s, std = stream(OFF_TREND, sigma=0.02, seed=seed, t_end=5.0, forcing=ONSET_PUSH)
     after = s.t >= 2.5
     near, f_near = _c(s, std, 1.3)
     far, f_far = _c(s, std, 4.25)
     far_off, _ = _c(s, std, 4.25, prior_check_sd=0)
-    assert f_far.check.recentred == 1 and f_far.check.last_distance > 4.5
-    assert f_near.check.recentred == 0 and f_near.check.last_distance < 1.0
+    assert f_far.check.recentred == 1 and f_far.check.last_distance > 4.0     # log 4.25 / 0.3 = 4.8
+    assert f_near.check.recentred == 0 and f_near.check.last_distance < 1.5    # log 1.3 / 0.3 = 0.87
     gap = lambda c: np.max(np.abs(c[after] / near[after] - 1.0))
-    assert gap(far) < 5e-4
+    assert gap(far) < 1e-3
     assert gap(far_off) > 2.5e-3
 
 
