@@ -57,11 +57,14 @@ class PriorCheck:
         self.samples = []
         self.clock = self.t_anchor = 0.0
         self.t_onset = None
+        self.theta_var = None    # theta's prior variances (ekf.prior_variances), at the first record
 
     def record(self, ekf, dt: float, f_prev: float, f_now: float, y) -> None:
         """Before ekf's update of (dt, f_prev, f_now, y); skipped while its warm-up is pending."""
         if not self.armed or ekf.warm.n > 0:
             return
+        if self.theta_var is None:
+            self.theta_var = ekf.prior_variances()[3:]
         if self.t_onset is None and (self.anchor is None or self.clock - self.t_anchor >= self.anchor_every):
             self.anchor = copy.deepcopy({k: v for k, v in vars(ekf).items() if k in STATE_KEYS})
             self.samples, self.t_anchor = [], self.clock
@@ -72,15 +75,14 @@ class PriorCheck:
         """After ekf's update: True when the prior is to be re-centred (then call `rerun`)."""
         if not self.armed or self.anchor is None:
             return False
-        m = ekf.model
         if self.t_onset is None:
-            if ekf.P[3][3] < (self.onset_ratio * m.c_prior_std) ** 2:
+            if ekf.P[3][3] < self.onset_ratio ** 2 * self.theta_var[0]:
                 self.t_onset = self.clock
             return False
         if self.clock - self.t_onset < self.window - 1e-12:
             return False
-        sds = (m.c_prior_std, m.b_prior_std)[:ekf.p]
-        self.last_distance = max(abs(a - b) / s for a, b, s in zip(ekf.x[3:], ekf.theta0, sds))
+        self.last_distance = max(abs(a - b) / math.sqrt(v)
+                                 for a, b, v in zip(ekf.x[3:], ekf.theta0, self.theta_var))
         if self.last_distance > self.k_sd:
             return True
         self.armed, self.anchor, self.samples = False, None, []
@@ -94,12 +96,11 @@ class PriorCheck:
         self.armed, self.anchor, self.samples = False, None, []
         vars(ekf).update(anchor)
         ekf.theta0 = theta
-        var = ekf.prior_variances()
         for a in range(3, ekf.n):
             ekf.x[a] = theta[a - 3]
             for b in range(ekf.n):
                 ekf.P[a][b] = ekf.P[b][a] = 0.0
-            ekf.P[a][a] = var[a]
+            ekf.P[a][a] = self.theta_var[a - 3]
         self.recentred += 1
         est = ekf.outputs()
         for dt, f_prev, f_now, y in samples:
