@@ -156,7 +156,7 @@ class ContactEKF:
         ns = dt * lam / self.lam_h_max
         return MAX_SUB if ns >= MAX_SUB else max(1, int(math.ceil(ns)))
 
-    def _substep(self, h, d, v, z, rho1, rho2, fa, fm, fb, T):
+    def _substep(self, h, d, v, z, rho1, rho2, fa, fm, fb, T, first=None):
         """One RK4 substep of (delta, v) and the exact z step, with the tangent-linear map.
 
         T: the tangents (d delta, d v, d z) over the columns (delta0, v0, theta_a, theta_b), flat,
@@ -166,7 +166,7 @@ class ContactEKF:
         Jacobians J_k = [[0, 1], [a_k, b_k]]: m_k = J_k (I + c_k h m_{k-1}), s_k = J_k (c_k h
         s_{k-1}) + (0, g_k); M = I + h/6 (m1 + 2 m2 + 2 m3 + m4), N likewise."""
         accel, h2, h6 = self.model.accel, 0.5 * h, h / 6.0
-        k1, a, b, g1, g2 = accel(d, v, rho1, rho2, fa)
+        k1, a, b, g1, g2 = first or accel(d, v, rho1, rho2, fa)
         m00, m01, m10, m11 = 0.0, 1.0, a, b
         pa0, pa1, pb0, pb1 = 0.0, g1, 0.0, g2
         M00, M01, M10, M11, Na0, Na1, Nb0, Nb1 = m00, m01, m10, m11, pa0, pa1, pb0, pb1
@@ -218,9 +218,9 @@ class ContactEKF:
             ez * dz_v + hz * (ed_v - dd_v), ez * dz_a + hz * (ed_a - dd_a),
             ez * dz_b + hz * (ed_b - dd_b), ez * dz_z)
 
-    def _steps(self, n_sub: int, dt: float, rho1: float, rho2: float, f0: float, q1: float, q2: float):
-        """n_sub RK4 substeps over dt from the current state, F_ext = f0 + u (q1 + u q2) on
-        u in [0, 1]: the end (delta, v, z) and the tangent-linear map T."""
+    def _steps(self, n_sub: int, dt: float, rho1: float, rho2: float, f0: float, q1: float, q2: float, first):
+        """n_sub RK4 substeps over dt, F_ext = f0 + u (q1 + u q2) on u in [0, 1], from the current
+        state and its accel `first` (stage 1): the end (delta, v, z) and the tangent-linear map T."""
         d, v, z = self.x[0], self.x[1], self.x[2]
         h = dt / n_sub
         T = (1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0)
@@ -228,8 +228,8 @@ class ContactEKF:
         for i in range(n_sub):
             u, w = (i + 0.5) / n_sub, (i + 1.0) / n_sub
             fb = f0 + w * (q1 + w * q2)
-            d, v, z, T = self._substep(h, d, v, z, rho1, rho2, fa, f0 + u * (q1 + u * q2), fb, T)
-            fa = fb
+            d, v, z, T = self._substep(h, d, v, z, rho1, rho2, fa, f0 + u * (q1 + u * q2), fb, T, first)
+            fa, first = fb, None
         return d, v, z, T
 
     def predict(self, dt: float, f0: float, f1: float, fm: Optional[float] = None):
@@ -237,11 +237,11 @@ class ContactEKF:
         linearly). Phi is the exact Jacobian of this discrete map."""
         rho1, rho2 = self._rho()
         self._qth_step = self.qth * ProcessNoise.excitation(self.x[1], self.v_excite)
-        _, a, b, _, _ = self.model.accel(self.x[0], self.x[1], rho1, rho2, f0)
-        n_sub = self._n_sub(dt, a, b)
+        first = self.model.accel(self.x[0], self.x[1], rho1, rho2, f0)    # also stage 1 of RK4
+        n_sub = self._n_sub(dt, first[1], first[2])
         q1, q2 = (f1 - f0, 0.0) if fm is None else (4.0 * fm - 3.0 * f0 - f1, 2.0 * (f0 + f1 - 2.0 * fm))
         while True:
-            d, v, z, T = self._steps(n_sub, dt, rho1, rho2, f0, q1, q2)
+            d, v, z, T = self._steps(n_sub, dt, rho1, rho2, f0, q1, q2, first)
             if not self._state_dependent:      # LuGre: the (delta, v) Jacobian is constant
                 break
             # the step count from the end state too: nonlinear damping stiffens with |v| (a step
