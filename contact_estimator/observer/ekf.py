@@ -24,10 +24,10 @@ Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
   off on stiff materials in the prototype); Q from observer.process.ProcessNoise;
 - F_ext between samples: observer.force.ForceInterpolator (causal cubic with a kink fallback).
 Measurement: any subset of (delta, v, z), diagonal R (given, or adapted online:
-observer.adaptive_noise), as sequential scalar updates (exact for this linear H; the sum of the scalar
-normalised innovations is the joint NIS). The theta rows take a partial (Schmidt) update scaled by
-the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of the velocity beyond 3 sd of its own
-estimate (v_excite as for the random walk, ProcessNoise.excitation):
+observer.adaptive_noise), as sequential scalar updates (observer.scalar_update; exact for this
+linear H; the sum of the scalar normalised innovations is the joint NIS). The theta rows take a
+partial (Schmidt) update scaled by the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of
+the velocity beyond 3 sd of its own estimate (v_excite as for the random walk, ProcessNoise.excitation):
 x_theta += e K_theta nu, P_theta,theta -= e (2 - e) K_theta K_theta^T S, the rest in full. This
 is the Joseph-form covariance of the gain diag(1, 1, 1, e, ...) K, so P stays consistent for any
 e. A linearised update reads the measured noise within which v lies as motion: at rest before
@@ -48,6 +48,7 @@ from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT, NoiseAdapter
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
 from contact_estimator.observer.prior_check import PriorCheck
+from contact_estimator.observer.scalar_update import downdate
 from contact_estimator.observer.process import ProcessModel, ProcessNoise, excited_share
 
 CHANNELS = ('delta', 'v', 'z')
@@ -91,6 +92,7 @@ class ContactEKF:
         self.tie_process_noise()
         self.p = model.n_params
         self.n = 3 + self.p
+        self._downdate = downdate(self.n)    # the scalar update, unrolled (observer.scalar_update)
         th0 = [float(theta0)] * self.p if np.ndim(theta0) == 0 else [float(a) for a in theta0]
         if len(th0) != self.p:
             raise ValueError(f'theta0 needs {self.p} values')
@@ -310,7 +312,7 @@ class ContactEKF:
     def correct(self, y, dt: float = 0.0):
         """Sequential scalar updates; y aligned with channels (None / NaN entries skipped).
         Returns (NIS, channels used)."""
-        x, P, n = self.x, self.P, self.n
+        x, P = self.x, self.P
         nis, used = 0.0, 0
         # partial update of theta (module docstring): e on the mean, e (2 - e) on its covariance
         # from the part of |v| beyond 3 sd of its estimate (after a reset v is one raw sample)
@@ -325,7 +327,7 @@ class ContactEKF:
             if yj is None or yj != yj:
                 continue
             nu = yj - x[i]
-            Pi = P[i][:]
+            Pi = P[i]
             s = Pi[i] + self.R[j]
             r2 = nu * nu / s
             nis += r2
@@ -336,19 +338,7 @@ class ContactEKF:
                 # `gate` sigmas); later it is off, since gating a real transient locks the filter
                 # out. The NIS reported is the raw one.
                 s = nu * nu / self.gate2
-            K = [p / s for p in Pi]
-            for a in range(3):
-                x[a] += K[a] * nu
-                Pa, Ka = P[a], K[a]
-                for c in range(a, n):
-                    Pa[c] = P[c][a] = Pa[c] - Ka * Pi[c]
-            for a in range(3, n):
-                x[a] += e * K[a] * nu
-                Pa, Ka = P[a], w_th * K[a]
-                for c in range(a, n):
-                    Pa[c] = P[c][a] = Pa[c] - Ka * Pi[c]
-            for a in range(3, n):
-                x[a] = max(-THETA_MAX, min(THETA_MAX, x[a]))
+            P = self.P = self._downdate(x, P, i, nu, s, e, w_th, THETA_MAX)    # x in place
             if self.adaptive_R and dt > 0.0:
                 self.adapter.update(j, dt, nu, Pi[i], yj - x[i], P[i][i])
         return nis, used
