@@ -92,10 +92,11 @@ class Warmup:
         if self.n > 0:
             self.samples = [(None, None, None, list(y))] if y is not None else []
 
-    def record(self, theta, dt: float, f_prev: float, f_now: float, y) -> None:
+    def record(self, x, dt: float, f_prev: float, f_now: float, y) -> None:
+        """Before an update; x: the filter's state (its theta from index 3 on)."""
         if self.n > 0 and self.samples:
             if len(self.samples) == 1:
-                self.theta = list(theta)
+                self.theta = list(x[3:])
             self.samples.append((dt, f_prev, f_now, list(y)))
 
     @property

@@ -24,7 +24,7 @@ Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
   off on stiff materials in the prototype); Q from observer.process.ProcessNoise;
 - F_ext between samples: observer.force.ForceInterpolator (causal cubic with a kink fallback).
 Measurement: any subset of (delta, v, z), diagonal R (given, or adapted online:
-observer.adaptive_noise), as sequential scalar updates (observer.scalar_update; exact for this
+observer.adaptive_noise), as sequential scalar updates (observer.covariance; exact for this
 linear H; the sum of the scalar normalised innovations is the joint NIS). The theta rows take a
 partial (Schmidt) update scaled by the excitation e = min(1, max(0, |v| - 3 sd(v)) / v_excite) of
 the velocity beyond 3 sd of its own estimate (v_excite as for the random walk, ProcessNoise.excitation):
@@ -44,11 +44,11 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from contact_estimator.observer import covariance
 from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT, NoiseAdapter, Warmup, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
 from contact_estimator.observer.prior_check import PriorCheck
-from contact_estimator.observer.scalar_update import downdate
 from contact_estimator.observer.process import ProcessModel, ProcessNoise, excited_share
 
 CHANNELS = ('delta', 'v', 'z')
@@ -92,7 +92,7 @@ class ContactEKF:
         self.tie_process_noise()
         self.p = model.n_params
         self.n = 3 + self.p
-        self._downdate = downdate(self.n)    # the scalar update, unrolled (observer.scalar_update)
+        self._propagate, self._downdate = covariance.for_states(self.n)     # the P algebra, unrolled
         th0 = [float(theta0)] * self.p if np.ndim(theta0) == 0 else [float(a) for a in theta0]
         if len(th0) != self.p:
             raise ValueError(f'theta0 needs {self.p} values')
@@ -261,52 +261,7 @@ class ContactEKF:
         else:
             self.phi = ((dd_d, dd_v, 0.0, dd_a, dd_b), (dv_d, dv_v, 0.0, dv_a, dv_b),
                         (dz_d, dz_v, dz_z, dz_a, dz_b))
-        self._propagate_cov(dt)
-
-    def _propagate_cov(self, dt: float):
-        """P <- Phi P Phi^T + Q for Phi = identity on the theta rows, unrolled per parameter count
-        (test_observer_ekf checks both against the matrix product in numpy)."""
-        if self.n == 4:
-            return self._propagate_cov4(dt)
-        return self._propagate_cov5(dt)
-
-    def _propagate_cov4(self, dt: float):
-        """`_propagate_cov` unrolled for one parameter (the hot path: ~2x faster)."""
-        (f00, f01, _, f03), (f10, f11, _, f13), (f20, f21, f22, f23) = self.phi
-        P = self.P
-        P0, P1, P2, T3 = P[0], P[1], P[2], P[3]
-        T0 = [f00 * P0[j] + f01 * P1[j] + f03 * T3[j] for j in range(4)]
-        T1 = [f10 * P0[j] + f11 * P1[j] + f13 * T3[j] for j in range(4)]
-        T2 = [f20 * P0[j] + f21 * P1[j] + f22 * P2[j] + f23 * T3[j] for j in range(4)]
-        qa = self.qa
-        p00 = T0[0] * f00 + T0[1] * f01 + T0[3] * f03 + qa * dt ** 3 / 3.0
-        p01 = T0[0] * f10 + T0[1] * f11 + T0[3] * f13 + qa * dt * dt / 2.0
-        p02 = T0[0] * f20 + T0[1] * f21 + T0[2] * f22 + T0[3] * f23
-        p11 = T1[0] * f10 + T1[1] * f11 + T1[3] * f13 + qa * dt
-        p12 = T1[0] * f20 + T1[1] * f21 + T1[2] * f22 + T1[3] * f23
-        p22 = T2[0] * f20 + T2[1] * f21 + T2[2] * f22 + T2[3] * f23 + self.qz * dt
-        p03, p13, p23, p33 = T0[3], T1[3], T2[3], T3[3] + self._qth_step * dt
-        self.P = [[p00, p01, p02, p03], [p01, p11, p12, p13], [p02, p12, p22, p23],
-                  [p03, p13, p23, p33]]
-
-    def _propagate_cov5(self, dt: float):
-        """`_propagate_cov` unrolled for two parameters."""
-        (f00, f01, _, f03, f04), (f10, f11, _, f13, f14), (f20, f21, f22, f23, f24) = self.phi
-        P0, P1, P2, P3, P4 = self.P
-        T0 = [f00 * a + f01 * b + f03 * d + f04 * e for a, b, d, e in zip(P0, P1, P3, P4)]
-        T1 = [f10 * a + f11 * b + f13 * d + f14 * e for a, b, d, e in zip(P0, P1, P3, P4)]
-        T2 = [f20 * a + f21 * b + f22 * c + f23 * d + f24 * e for a, b, c, d, e in zip(P0, P1, P2, P3, P4)]
-        qa = self.qa
-        p00 = T0[0] * f00 + T0[1] * f01 + T0[3] * f03 + T0[4] * f04 + qa * dt ** 3 / 3.0
-        p01 = T0[0] * f10 + T0[1] * f11 + T0[3] * f13 + T0[4] * f14 + qa * dt * dt / 2.0
-        p02 = T0[0] * f20 + T0[1] * f21 + T0[2] * f22 + T0[3] * f23 + T0[4] * f24
-        p11 = T1[0] * f10 + T1[1] * f11 + T1[3] * f13 + T1[4] * f14 + qa * dt
-        p12 = T1[0] * f20 + T1[1] * f21 + T1[2] * f22 + T1[3] * f23 + T1[4] * f24
-        p22 = T2[0] * f20 + T2[1] * f21 + T2[2] * f22 + T2[3] * f23 + T2[4] * f24 + self.qz * dt
-        q = self._qth_step * dt
-        self.P = [[p00, p01, p02, T0[3], T0[4]], [p01, p11, p12, T1[3], T1[4]],
-                  [p02, p12, p22, T2[3], T2[4]], [T0[3], T1[3], T2[3], P3[3] + q, P3[4]],
-                  [T0[4], T1[4], T2[4], P4[3], P4[4] + q]]
+        self.P = self._propagate(self.phi, self.P, self.qa, self.qz, self._qth_step, dt)
 
     # --- measurement update ----------------------------------------------------------------
     def correct(self, y, dt: float = 0.0):
@@ -370,12 +325,12 @@ class ContactEKF:
         if not (dt > 0.0 and math.isfinite(dt) and math.isfinite(f_prev) and math.isfinite(f_now)):
             raise ValueError(f'ContactEKF.update: dt must be finite and > 0 and the forces finite, '
                              f'got dt={dt!r}, f_prev={f_prev!r}, f_now={f_now!r}')
-        self.warm.record(self.x[3:], dt, f_prev, f_now, y)
+        self.warm.record(self.x, dt, f_prev, f_now, y)
         self.check.record(self, dt, f_prev, f_now, y)
         fm = self._force.mid(dt, f_prev, f_now)
         self._t_since_reset += dt
         self.predict(dt, f_prev, f_now, fm)
-        if not all(math.isfinite(a) for a in self.x) or not math.isfinite(self.P[0][0]):
+        if not all(map(math.isfinite, self.x)) or not math.isfinite(self.P[0][0]):
             # divergence guard (a grossly wrong model): restart from this measurement, keep theta
             th = [a if math.isfinite(a) else b for a, b in zip(self.x[3:], self.theta0)]
             self.reset(y)
