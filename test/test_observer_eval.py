@@ -69,6 +69,9 @@ def test_eval_writes_table_plots_and_readme_block(tiny_eval):
     # the node's default (noise estimated) is its own filter, with the bars checked on it too
     assert any(r['learned_auto_fn'] != r['learned_fn'] for r in rows)
     assert all(np.isfinite(r['learned_auto_cmax']) for r in rows)
+    # its floor: the true model adapting with the noise estimated the same way, a filter of its own
+    assert all(np.isfinite(r['ekf_true_adapt_auto_cmax']) for r in rows)
+    assert any(r['ekf_true_adapt_auto_fn'] != r['ekf_true_adapt_fn'] for r in rows)
     keys = [c['key'] for c in summary['targets']]
     assert {'fn_raw_auto', 'ft_raw_auto', 'damping_auto'} <= set(keys)
     assert (out / 'multisine00.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
@@ -136,6 +139,16 @@ def test_the_reachable_verdict_excuses_only_failures_at_the_floor():
     assert res['verdict'] == 'FAIL' and res['verdict_reachable'] == 'PASS'
     assert res['fails_floor_above_limit'] == 0 and res['fails_floor_adapt_above_limit'] == 1
     assert check(t, [dict(adapt, learned_ft=0.46)])['own_fails'] == ['adapting_floor']   # > 1.1 x 0.41
+    # the node-default bars (noise estimated) take the floor that estimates the noise too
+    auto = next(x for x in TARGETS if x.key == 'damping_auto')
+    r = dict(base, case='auto', learned_auto_cmax=0.03, ekf_true_adapt_cmax=0.01, ekf_true_adapt_auto_cmax=0.028)
+    assert check(auto, [r])['verdict_reachable'] == 'PASS'
+    assert check(auto, [dict(r, ekf_true_adapt_auto_cmax=0.025)])['own_fails'] == ['auto']   # > 1.1 x
+    auto = next(x for x in TARGETS if x.key == 'ft_raw_auto')
+    r = dict(base, case='auto', learned_auto_ft=0.36, ekf_true_c_ft=0.1, ekf_true_adapt_ft=0.32,
+             ekf_true_adapt_auto_ft=0.34)
+    assert check(auto, [r])['verdict_reachable'] == 'PASS'
+    assert check(auto, [dict(r, ekf_true_adapt_auto_ft=0.2)])['own_fails'] == ['auto']      # not the given one
     vs = next(x for x in TARGETS if x.key == 'vs_ekf_lugre')      # no floor: every failure is own
     r = dict(base, case='c', learned_fn_mae=2.0, ekf_lugre_fn_mae=1.0)
     assert check(vs, [r])['verdict_reachable'] == 'FAIL'

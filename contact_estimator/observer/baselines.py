@@ -109,18 +109,23 @@ def true_c_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = No
 
 def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
                        channels=('delta', 'v'), start: int = 0, mass: float = 1.0, effect=None,
-                       c_prior_std: float = 0.3) -> dict:
+                       c_prior_std: float = 0.3, estimated_noise: bool = False) -> dict:
     """The identifiability floor of the damping estimate: the EKF with the true process model
     (c_n and the effect) that adapts what the learned observer adapts (c, and the effect's scale
     when there is one), starting at the truth with the learned observer's prior spread and random
     walk. Where it leaves c_n, the stream does not tell the damping apart from the effect (e.g. a
     Hunt-Crossley force lambda delta v on a push of nearly constant delta: c v + lambda delta v),
-    so no observer of these measurements can be held to the damping target there."""
+    so no observer of these measurements can be held to the damping target there.
+    estimated_noise: the noise not given but estimated online from the same start guess as the
+    learned observer's (observer.process.initial_noise_guess): the floor of an observer that has
+    to learn the noise too."""
     from dataclasses import replace
+    from contact_estimator.observer.process import initial_noise_guess
     pm = truth_process_model(material, effect, mass)
     pm = replace(pm, c_prior_std=float(c_prior_std), n_params=2 if pm.has_effect else 1)
     idx = [CHANNELS.index(c) for c in channels]
-    f = ContactEKF(pm, channels, noise_std=np.asarray(noise_std)[idx], noise=noise or ProcessNoise())
+    std = initial_noise_guess(pm, channels) if estimated_noise else np.asarray(noise_std)[idx]
+    f = ContactEKF(pm, channels, noise_std=std, noise=noise or ProcessNoise(), adaptive_R=estimated_noise)
     return run_filter(f, t, f_ext, measured, start)
 
 

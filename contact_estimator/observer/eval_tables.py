@@ -76,7 +76,8 @@ def case_table(rows: List[dict], checks: List[dict]) -> str:
     methods = [(k, l) for k, l in METHODS if f'{k}_fn' in rows[0]]
     c_cols = [(k, l) for k, l in (('ekf_lugre_cmax', 'LuGre EKF c err'), ('learned_cmax', 'learned c err'),
                                   ('learned_auto_cmax', 'learned, noise est. c err'),
-                                  ('ekf_true_adapt_cmax', 'floor c err')) if k in rows[0]]
+                                  ('ekf_true_adapt_cmax', 'floor c err'),
+                                  ('ekf_true_adapt_auto_cmax', 'floor, noise est. c err')) if k in rows[0]]
     head = (['case', 'group', 'raw F_n MAE [N]'] + [f'{l} F_n' for _, l in methods]
             + [f'{l} F_t' for _, l in methods] + [l for _, l in c_cols] + ['targets missed'])
     lines = ['| ' + ' | '.join(head) + ' |', '|' + '---|' * len(head)]

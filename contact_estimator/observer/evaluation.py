@@ -8,7 +8,8 @@ process model of the case's data world, prior c_hat(e)), the time-indexed PINN w
 the damping target's floor (`ekf_true_adapt`: the true process model adapting what the learned
 observer adapts, from the truth: where it leaves c_n the stream cannot identify the damping), and
 the learned observer as the node runs it by default (`learned_auto`: the noise not given but
-estimated online from observer.process.initial_noise_guess, observer.adaptive_noise).
+estimated online from observer.process.initial_noise_guess, observer.adaptive_noise) with its own
+floor (`ekf_true_adapt_auto`: that true model with the noise estimated the same way).
 Per case: F_n and F_t MAE as ratios to raw, the damping error from 2 s after contact, NIS
 consistency; `summarise` checks the issue's targets (PASS/FAIL, worst case, the floor beside).
 """
@@ -24,7 +25,7 @@ from contact_estimator.observer.nis import window_flags
 from contact_estimator.observer.process import ProcessModel, ProcessNoise, initial_noise_guess
 
 FILTERS = ('ekf_true_c', 'ekf_lugre', 'learned', 'learned_auto')
-ADAPTING = ('ekf_lugre', 'learned', 'ekf_true_adapt', 'learned_auto')
+ADAPTING = ('ekf_lugre', 'learned', 'ekf_true_adapt', 'learned_auto', 'ekf_true_adapt_auto')
 
 
 def _settings(cfg: dict):
@@ -66,6 +67,9 @@ def run_methods(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Opt
         out['ekf_true_adapt'] = bl.true_structure_ekf(s.material, s.t, s.measured, s.f_ext,
                                                       es.noise_std, noise, ch, c.start,
                                                       effect=c.effect, c_prior_std=_settings(cfg)[1])
+        out['ekf_true_adapt_auto'] = bl.true_structure_ekf(s.material, s.t, s.measured, s.f_ext,
+                                                           es.noise_std, noise, ch, c.start, effect=c.effect,
+                                                           c_prior_std=_settings(cfg)[1], estimated_noise=True)
         out['learned'] = learned_ekf(es, cfg, noise, process_for)
         out['learned_auto'] = learned_ekf(es, cfg, noise, process_for, estimated_noise=True)
     if pinn is not None:

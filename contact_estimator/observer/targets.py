@@ -99,11 +99,22 @@ TARGETS = (
            floor_adapt=_ratio('ekf_true_adapt_fn_mae', 'ls_sim_fn_mae')),
 )
 # The first three bars again for the learned observer as the node runs it by default: the noise
-# not given but estimated online (evaluation's `learned_auto`).
-_AUTO = {'fn_raw': 'learned_auto_fn', 'ft_raw': 'learned_auto_ft', 'damping': 'learned_auto_cmax'}
-TARGETS += tuple(Target(f'{t.key}_auto', f'{t.text}; noise estimated (the node default)', _get(_AUTO[t.key]),
-                        t.limit, t.applies, t.floor, t.percent, floor_adapt=t.floor_adapt)
-                 for t in TARGETS if t.key in _AUTO)
+# not given but estimated online (evaluation's `learned_auto`). Their adapting floor is the true
+# model adapting the same parameters with the noise estimated the same way (`ekf_true_adapt_auto`,
+# since 2026-12-24; before, the noise-given one): an observer that has to learn the noise is held
+# to what the true model does with the same knowledge. The pinned floor stays the noise-given one.
+_AUTO = {'fn_raw': 'fn', 'ft_raw': 'ft', 'damping': 'cmax'}
+
+
+def _auto(t: Target) -> Target:
+    part = _AUTO[t.key]
+    floor_auto = _get(f'ekf_true_adapt_auto_{part}')
+    floor, floor_adapt = (floor_auto, None) if t.key == 'damping' else (t.floor, floor_auto)
+    return Target(f'{t.key}_auto', f'{t.text}; noise estimated (the node default)', _get(f'learned_auto_{part}'),
+                  t.limit, t.applies, floor, t.percent, floor_adapt=floor_adapt)
+
+
+TARGETS += tuple(_auto(t) for t in TARGETS if t.key in _AUTO)
 # What the issue measured for the classical LuGre EKF (the floor to beat), for comparison.
 CLASSICAL_BAR = {'fn': (0.05, 0.13), 'ft': (0.07, 0.19), 'c_2s': 0.01}
 
