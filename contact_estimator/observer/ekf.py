@@ -12,7 +12,7 @@ Discretisation of one step dt (any dt: 1 kHz, 100 Hz, jitter):
 - mean: (delta, v) by RK4 with n_sub substeps from the local eigenvalues of the (delta, v)
   Jacobian (|lambda h| <= lam_h_max = 0.5 for accuracy, lambda the fastest eigenvalue, oscillatory
   or overdamped; at most MAX_SUB), at the step's start and, for a
-  model with an effect (nonlinear damping stiffens with |v|), again at its end (RK4 stage 4), the step
+  model with an effect (nonlinear damping stiffens with |v|), again at its end state, the step
   redone with more substeps where the end needs them; z by the exact solution of its
   linear ODE for the substep's RK4 mean velocity (its displacement / h), split at a sign change
   of v on a quadratic velocity profile (stable for any v/v_s). lam_h_max 0.5 is the largest step
@@ -214,7 +214,7 @@ class ContactEKF:
         z_new, ez, dzv = z_step(z, vbar, h, vs)
         if v * v_new < 0.0:
             z_new = z_split(z, v, v_new, vbar, h, vs)
-        hz, self._ab_end = dzv / h, (a, b)       # stage 4's Jacobian: predict's end-state check
+        hz = dzv / h
         return d_new, v_new, z_new, (
             ed_d, ed_v, ed_a, ed_b, ev_d, ev_v, ev_a, ev_b, ez * dz_d + hz * (ed_d - dd_d),
             ez * dz_v + hz * (ed_v - dd_v), ez * dz_a + hz * (ed_a - dd_a),
@@ -246,10 +246,10 @@ class ContactEKF:
             d, v, z, T = self._steps(n_sub, dt, rho1, rho2, f0, q1, q2, first)
             if not self._state_dependent:      # LuGre: the (delta, v) Jacobian is constant
                 break
-            # the step count at the end too (nonlinear damping stiffens with |v|: 2 substeps chosen
-            # at v = 0 were unstable at the end's 0.6 m/s after a step from rest), from RK4's last
-            # stage's Jacobian at (d + h v3, v4): no accel call; the end state's decision on 19k checks
-            n_end = self._n_sub(dt, *self._ab_end)
+            # the step count from the end state too: nonlinear damping stiffens with |v| (a step
+            # of F from rest: 2 substeps chosen at v = 0 were unstable at the end's 0.6 m/s)
+            _, a, b, _, _ = self.model.accel(d, v, rho1, rho2, f1)
+            n_end = self._n_sub(dt, a, b)
             if n_end <= n_sub or n_sub >= MAX_SUB:
                 break
             n_sub = min(MAX_SUB, max(n_end, 2 * n_sub))
