@@ -19,7 +19,7 @@ import numpy as np
 
 from contact_estimator.observer.ekf import CHANNELS, ContactEKF, run_filter
 from contact_estimator.observer.force import ForceInterpolator
-from contact_estimator.observer.process import ProcessModel, ProcessNoise
+from contact_estimator.observer.process import ProcessModel, ProcessNoise, initial_noise_guess
 
 
 def raw(material, measured) -> dict:
@@ -96,15 +96,23 @@ def truth_process_model(material, effect=None, mass: float = 1.0) -> ProcessMode
     return pm
 
 
+def observer_ekf(pm: ProcessModel, channels, noise_std, noise: ProcessNoise = None,
+                 estimated_noise: bool = False) -> ContactEKF:
+    """A ContactEKF of `pm` on the measured `channels`, given the stream's noise (noise_std: one
+    1 sigma per channel of CHANNELS), or with estimated_noise learning it online from
+    observer.process.initial_noise_guess (the node's default)."""
+    std = (initial_noise_guess(pm, channels) if estimated_noise
+           else np.asarray(noise_std)[[CHANNELS.index(c) for c in channels]])
+    return ContactEKF(pm, channels, noise_std=std, noise=noise, adaptive_R=estimated_noise)
+
+
 def true_c_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
                channels=('delta', 'v'), start: int = 0, mass: float = 1.0, effect=None) -> dict:
     """The floor: the EKF with the true process model (theta pinned: no prior spread, no walk)."""
     pm = truth_process_model(material, effect, mass)
     nz = noise or ProcessNoise()
     nz = ProcessNoise(nz.kappa_f, nz.kappa_z, 0.0, nz.dt_nom, nz.q_force)
-    idx = [CHANNELS.index(c) for c in channels]
-    f = ContactEKF(pm, channels, noise_std=np.asarray(noise_std)[idx], noise=nz)
-    return run_filter(f, t, f_ext, measured, start)
+    return run_filter(observer_ekf(pm, channels, noise_std, nz), t, f_ext, measured, start)
 
 
 def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
@@ -120,12 +128,9 @@ def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNo
     learned observer's (observer.process.initial_noise_guess): the floor of an observer that has
     to learn the noise too."""
     from dataclasses import replace
-    from contact_estimator.observer.process import initial_noise_guess
     pm = truth_process_model(material, effect, mass)
     pm = replace(pm, c_prior_std=float(c_prior_std), n_params=2 if pm.has_effect else 1)
-    idx = [CHANNELS.index(c) for c in channels]
-    std = initial_noise_guess(pm, channels) if estimated_noise else np.asarray(noise_std)[idx]
-    f = ContactEKF(pm, channels, noise_std=std, noise=noise or ProcessNoise(), adaptive_R=estimated_noise)
+    f = observer_ekf(pm, channels, noise_std, noise or ProcessNoise(), estimated_noise)
     return run_filter(f, t, f_ext, measured, start)
 
 

@@ -13,16 +13,17 @@ floor (`ekf_true_adapt_auto`: that true model with the noise estimated the same 
 Per case: F_n and F_t MAE as ratios to raw, the damping error from 2 s after contact, NIS
 consistency; `summarise` checks the issue's targets (PASS/FAIL, worst case, the floor beside).
 """
+import functools
 import math
 from typing import Callable, Dict, Optional
 
 import numpy as np
 
 from contact_estimator.observer import baselines as bl
-from contact_estimator.observer.ekf import CHANNELS, ContactEKF, run_filter
+from contact_estimator.observer.ekf import run_filter
 from contact_estimator.observer.evalset import EvalStream
 from contact_estimator.observer.nis import window_flags
-from contact_estimator.observer.process import ProcessModel, ProcessNoise, initial_noise_guess
+from contact_estimator.observer.process import ProcessModel, ProcessNoise
 
 FILTERS = ('ekf_true_c', 'ekf_lugre', 'learned', 'learned_auto')
 ADAPTING = ('ekf_lugre', 'learned', 'ekf_true_adapt', 'learned_auto', 'ekf_true_adapt_auto')
@@ -37,7 +38,7 @@ def classical_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise) -> dict:
     ch, c_std, _ = _settings(cfg)
     m, c = es.series.material, es.case
     pm = ProcessModel.lugre(m, c.c0_factor * m.c_n, c_std)
-    f = ContactEKF(pm, ch, noise_std=es.noise_std[[CHANNELS.index(x) for x in ch]], noise=noise)
+    f = bl.observer_ekf(pm, ch, es.noise_std, noise)
     return run_filter(f, es.series.t, es.series.f_ext, es.series.measured, c.start)
 
 
@@ -49,8 +50,7 @@ def learned_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Cal
     of given."""
     ch = _settings(cfg)[0]
     pm = process_for(descriptor_of or es.series.material)
-    std = initial_noise_guess(pm, ch) if estimated_noise else es.noise_std[[CHANNELS.index(x) for x in ch]]
-    f = ContactEKF(pm, ch, noise_std=std, noise=noise, adaptive_R=estimated_noise)
+    f = bl.observer_ekf(pm, ch, es.noise_std, noise, estimated_noise)
     return run_filter(f, es.series.t, es.series.f_ext, es.series.measured, es.case.start)
 
 
@@ -64,12 +64,10 @@ def run_methods(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Opt
                                        ch, c.start, effect=c.effect),
            'ekf_lugre': classical_ekf(es, cfg, noise)}
     if process_for is not None:     # the damping target's floor (identifiability), beside the learned
-        out['ekf_true_adapt'] = bl.true_structure_ekf(s.material, s.t, s.measured, s.f_ext,
-                                                      es.noise_std, noise, ch, c.start,
-                                                      effect=c.effect, c_prior_std=_settings(cfg)[1])
-        out['ekf_true_adapt_auto'] = bl.true_structure_ekf(s.material, s.t, s.measured, s.f_ext,
-                                                           es.noise_std, noise, ch, c.start, effect=c.effect,
-                                                           c_prior_std=_settings(cfg)[1], estimated_noise=True)
+        floor = functools.partial(bl.true_structure_ekf, s.material, s.t, s.measured, s.f_ext, es.noise_std,
+                                  noise, ch, c.start, effect=c.effect, c_prior_std=_settings(cfg)[1])
+        out['ekf_true_adapt'] = floor()
+        out['ekf_true_adapt_auto'] = floor(estimated_noise=True)      # its twin for the noise estimated
         out['learned'] = learned_ekf(es, cfg, noise, process_for)
         out['learned_auto'] = learned_ekf(es, cfg, noise, process_for, estimated_noise=True)
     if pinn is not None:
