@@ -61,6 +61,13 @@ def _stream(mat, dt, t_end, onset=0.5, sigma=0.01, seed=0):
     return t, np.asarray(push(t), float), truth, meas, std
 
 
+def effect_model(m) -> ProcessModel:
+    """The bench's learned effect, both parts: quadratic damping and a Hunt-Crossley residual,
+    two adapted parameters (the true coefficients of material m)."""
+    hc = truth_process_model(m, Unmodelled('hunt_crossley'))
+    return replace(hc, b2=float(Unmodelled('quadratic').coefficient(m.k, m.c_n)), n_params=2)
+
+
 def _us_per_update(make, t, F, meas, n, reps=5):
     cols, Fl, dt = meas[:, :2].tolist(), F.tolist(), float(t[1] - t[0])
     n = min(n, len(cols) - 1)
@@ -81,9 +88,7 @@ def update_cost(quick: bool) -> dict:
     n = 300 if quick else 3000
     for name in ('material_5', 'material_1'):
         m = lookup(table, name)
-        # a learned effect with both parts: quadratic damping and a Hunt-Crossley residual
-        hc = truth_process_model(m, Unmodelled('hunt_crossley'))
-        effect = replace(hc, b2=float(Unmodelled('quadratic').coefficient(m.k, m.c_n)), n_params=2)
+        effect = effect_model(m)
         for rate, dt in (('100Hz', 0.01), ('1kHz', 0.001)):
             t, F, _, meas, std = _stream(m, dt, 3.5 if quick else 31.0 * dt / 0.01)
             makers = {'raw_baseline': lambda: _Raw(m.k),

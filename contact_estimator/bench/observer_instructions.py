@@ -21,7 +21,6 @@ import subprocess
 import sys
 import tempfile
 import time
-from dataclasses import replace
 from pathlib import Path
 
 CHILD = r'''
@@ -55,14 +54,11 @@ KINDS = ('raw_baseline', 'ekf_lugre', 'ekf_learned_effect', 'ekf_learned_effect_
 
 
 def _case(path: Path) -> None:
-    from contact_estimator.bench.observer import _stream
-    from contact_estimator.observer.baselines import truth_process_model
+    from contact_estimator.bench.observer import _stream, effect_model
     from contact_estimator.observer.process import ProcessModel, initial_noise_guess
-    from contact_estimator.physics.lugre import Unmodelled
     from contact_estimator.physics.materials import load_materials, lookup
     m = lookup(load_materials(), 'material_5')
-    hc = truth_process_model(m, Unmodelled('hunt_crossley'))
-    effect = replace(hc, b2=float(Unmodelled('quadratic').coefficient(m.k, m.c_n)), n_params=2)
+    effect = effect_model(m)
     _, F, _, meas, std = _stream(m, 0.001, 3.1)
     with open(path, 'wb') as fh:
         pickle.dump({'model': effect, 'lugre': ProcessModel.lugre(m, 1.3 * m.c_n),
