@@ -18,3 +18,4 @@ contact_recorder:
     overwrite: false
     duration: 0.0
     progress_period: 5.0
+    drain_timeout: 10.0          # on a stop: write what has already arrived for up to this many s

@@ -245,3 +245,56 @@ def test_recorder_help_and_bad_parameters(ros_env):
     proc = subprocess.run([PY, '-m', 'contact_estimator.ros.recorder_node', '--ros-args', '-p',
                            'qos_depth:=0'], env=ros_env, capture_output=True, text=True, timeout=60)
     assert proc.returncode == 1 and 'qos_depth must be >= 1' in proc.stderr, proc.stderr
+
+
+def _drain_rig(ctx, tmp_path, tag, drain_timeout, n):
+    """An in-process recorder that has matched a reliable publisher, and `n` messages published and
+    acknowledged (in the recorder's DDS reader, none taken yet): (recorder, executor, publisher)."""
+    from rclpy.duration import Duration
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.node import Node
+    from rclpy.parameter import Parameter
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import String
+
+    from contact_estimator.ros.recorder_node import ContactRecorder
+    topic = f'/drain_{tag}/strings'
+    talker = Node(f'drain_talker_{tag}', context=ctx)
+    pub = talker.create_publisher(String, topic, QoSProfile(depth=n, reliability=ReliabilityPolicy.RELIABLE))
+    rec = ContactRecorder(context=ctx, parameter_overrides=[
+        Parameter('output', value=str(tmp_path / f'{tag}_bag')), Parameter('topics', value=[topic]),
+        Parameter('discovery_period', value=0.1), Parameter('drain_timeout', value=drain_timeout)])
+    executor = SingleThreadedExecutor(context=ctx)
+    executor.add_node(rec)
+    deadline = time.monotonic() + 30
+    while (topic not in rec.subs or pub.get_subscription_count() < 1) and time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.05)
+    assert topic in rec.subs and pub.get_subscription_count() == 1, 'recorder and talker did not match'
+    for i in range(n):
+        pub.publish(String(data=f'drain message {i}'))
+    assert pub.wait_for_all_acked(Duration(seconds=30)), 'the recorder did not acknowledge the burst'
+    return rec, executor, talker, topic
+
+
+def test_recorder_stop_writes_the_backlog_up_to_drain_timeout(tmp_path, rclpy_context):
+    """A stop that comes while the recorder is behind on a burst (every message already in its DDS
+    reader, none written yet): drain_timeout 10 writes all of them before the bag is closed; 1 ms
+    stops with most of them left; 0 closes at once and the backlog is not in the bag. (Was: under full-suite load
+    the replay round trip lost the last 58 of 2000 messages of its busiest topic: the stop's drain
+    ended after a fixed 3 s.)"""
+    n = 3000
+    got = {}
+    for tag, limit in (('full', 10.0), ('cut', 0.001), ('none', 0.0)):
+        rec, executor, talker, topic = _drain_rig(rclpy_context, tmp_path, tag, limit, n)
+        try:
+            taken_before = rec.received
+            rec.finish(executor)
+        finally:
+            executor.shutdown(timeout_sec=5)
+            rec.destroy_node()
+            talker.destroy_node()
+        recorded = read_rosbags(tmp_path / f'{tag}_bag')
+        got[tag] = (taken_before, len(recorded.get(topic, (None, []))[1]))
+    assert got['full'] == (0, n), got
+    assert got['cut'][0] == 0 and got['cut'][1] < n // 2, got
+    assert got['none'][0] == 0 and got['none'][1] == 0, got

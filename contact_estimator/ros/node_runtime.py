@@ -17,7 +17,7 @@ import signal
 import sys
 import threading
 from dataclasses import dataclass
-from typing import Any, Callable, List, Optional, Sequence
+from typing import Any, Callable, List, Optional, Sequence, Tuple
 
 TYPES = ('bool', 'int', 'float', 'str', 'str[]', 'float[]')
 EXECUTORS = ('events', 'single_threaded')
@@ -219,13 +219,18 @@ def run_node(make_node: Callable, argv: Optional[Sequence[str]], *, node_name: s
     return rc
 
 
-def drain(executor, counter: Callable[[], int], idle_slices: int = 5, slice_s: float = 0.02,
-          max_s: float = 3.0) -> None:
-    """Spin until `counter()` (messages handled so far) stays unchanged for `idle_slices` slices."""
+def drain(executor, counter: Callable[[], int], max_s: float, idle_slices: int = 5,
+          slice_s: float = 0.02) -> Tuple[int, float, bool]:
+    """Spin until `counter()` (messages handled so far) stays unchanged for `idle_slices` slices,
+    or for at most `max_s` s. Returns (messages handled, seconds, True if it stopped at max_s with
+    messages still arriving: what the middleware holds beyond that is not handled)."""
     import time
-    deadline = time.monotonic() + max_s
-    idle = 0
-    while idle < idle_slices and time.monotonic() < deadline:
+    t0 = time.monotonic()
+    deadline, start, idle = t0 + max_s, counter(), 0
+    while idle < idle_slices:
+        if time.monotonic() >= deadline:
+            return counter() - start, time.monotonic() - t0, True
         before = counter()
         executor.spin_once(timeout_sec=slice_s)
         idle = idle + 1 if counter() == before else 0
+    return counter() - start, time.monotonic() - t0, False

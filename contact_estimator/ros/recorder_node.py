@@ -9,7 +9,8 @@ topics such as the material descriptors are caught even when the recorder joins 
 carries the publishers' offered QoS profiles and the type hash. Types that are not installed are
 skipped with a warning. Chunks are flushed to disk every `flush_period` s, so a killed recorder's bag
 is recoverable by BagReader up to the last flushed chunk; on SIGINT/SIGTERM the recorder first
-drains everything already received, then finishes the file (summary, index, metadata.yaml).
+writes what has already arrived (for up to `drain_timeout` s: a burst it is still behind on), then
+finishes the file (summary, index, metadata.yaml).
 Service events (`<service>/_service_event`, type `pkg/srv/Name_Event`, published by services and
 clients with introspection enabled) are recorded like any topic, with rosbag2's schema of the service.
 What a replaying node says about itself is not data: messages on /parameter_events and /rosout whose
@@ -56,6 +57,9 @@ PARAMS = [
     Param('overwrite', False, 'bool', 'replace an existing bag at output'),
     Param('duration', 0.0, 'float', 'stop after this many s of wall time (0 = until SIGINT/SIGTERM)'),
     Param('progress_period', 5.0, 'float', "log 'recorded N messages' every this many s (0 = never)"),
+    Param('drain_timeout', 10.0, 'float',
+          'on SIGINT/SIGTERM or at the end of duration: write what has already arrived (until nothing '
+          'comes for 0.1 s) for up to this many s before the bag is closed (0 = close at once)'),
 ]
 # topic -> (type, field naming the node a message is about)
 NODE_EVENT_TOPICS = {'/parameter_events': ('rcl_interfaces/msg/ParameterEvent', 'node'),
@@ -109,6 +113,8 @@ class ContactRecorder(Node):
             raise ValueError(f'parameter discovery_period must be > 0, got {p["discovery_period"]}')
         if p['qos_depth'] < 1:
             raise ValueError(f'parameter qos_depth must be >= 1, got {p["qos_depth"]}')
+        if p['drain_timeout'] < 0:
+            raise ValueError(f'parameter drain_timeout must be >= 0, got {p["drain_timeout"]}')
         out = p['output'] or str(Path('bags') / time.strftime('recording_%Y%m%d_%H%M%S', time.gmtime()))
         self.writer = BagWriter(out, compression=p['compression'], chunk_size=p['chunk_size'],
                                 split_messages=p['split_messages'] or None, overwrite=p['overwrite'],
@@ -223,9 +229,17 @@ class ContactRecorder(Node):
             self.get_logger().error(f'flush failed: {exc}', throttle_duration_sec=5.0)
 
     def finish(self, executor):
-        """Drain what is already queued, then finish the bag (index, summary, metadata.yaml)."""
+        """Drain what is already queued (up to drain_timeout), then finish the bag (index,
+        summary, metadata.yaml)."""
         self.discovery_timer.cancel()
-        drain(executor, lambda: self.received + self.ignored_events)
+        limit = self.p['drain_timeout']
+        if limit > 0:
+            n, secs, cut = drain(executor, lambda: self.received + self.ignored_events, limit)
+            log = self.get_logger()
+            (log.warning if cut else log.info)(
+                f'drained {n} messages in {secs:.2f} s after the stop'
+                + (f'; stopped at drain_timeout ({limit:g} s) with messages still arriving: '
+                   'those are not in the bag' if cut else ''))
         for sub in list(self.subs.values()):
             self.destroy_subscription(sub)
         self.writer.close()
