@@ -232,3 +232,22 @@ def test_the_validation_set_shares_nothing_drawn_with_the_evaluation_set():
     assert {c.material.name for c in cv if c.group == 'outside'} == \
         {d['name'] for d in va['materials']['outside']}
     assert not {tuple(c.seed) for c in ce} & {tuple(c.seed) for c in cv}
+
+
+def test_the_prior_check_threshold_reaches_every_adapting_filter(tmp_path, monkeypatch):
+    """observer.prior_check_sd of the evaluation config is the threshold of every filter that
+    adapts (the classical EKF, both floors, the learned observer and its noise-estimating twin),
+    as the node's prior_check_sd is of its one filter; the pinned true-c floor keeps the default."""
+    from contact_estimator.observer import baselines as bl
+    from contact_estimator.observer import evaluation
+    from contact_estimator.observer.process import ProcessNoise
+    (tmp_path / 'check.yaml').write_text(TINY + 'observer: {prior_check_sd: 0.5}\n')
+    cfg = evalset.eval_config(False, str(tmp_path / 'check.yaml'))
+    case = evalset.build_cases(cfg)[0]
+    es = evalset.simulate_cases([case], cfg)[case.name]
+    made, make = [], bl.observer_ekf
+    monkeypatch.setattr(bl, 'observer_ekf', lambda *a, **kw: made.append(make(*a, **kw)) or made[-1])
+    evaluation.run_methods(es, cfg, ProcessNoise(), lambda m: ProcessModel.lugre(m, 1.3 * m.c_n))
+    assert sorted(f.check.k_sd for f in made) == [0.5] * 5 + [2.0]
+    classical = made[1]         # started 30 % off (0.87-1.19 prior sd): re-centred at 0.5 sd
+    assert classical.model.c_prior != es.series.material.c_n and classical.check.recentred == 1

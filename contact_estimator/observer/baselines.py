@@ -97,13 +97,15 @@ def truth_process_model(material, effect=None, mass: float = 1.0) -> ProcessMode
 
 
 def observer_ekf(pm: ProcessModel, channels, noise_std, noise: ProcessNoise = None,
-                 estimated_noise: bool = False) -> ContactEKF:
+                 estimated_noise: bool = False, prior_check_sd: float = 2.0) -> ContactEKF:
     """A ContactEKF of `pm` on the measured `channels`, given the stream's noise (noise_std: one
     1 sigma per channel of CHANNELS), or with estimated_noise learning it online from
-    observer.process.initial_noise_guess (the node's default)."""
+    observer.process.initial_noise_guess (the node's default); prior_check_sd: its prior check's
+    threshold (observer.prior_check; 0 = off)."""
     std = (initial_noise_guess(pm, channels) if estimated_noise
            else np.asarray(noise_std)[[CHANNELS.index(c) for c in channels]])
-    return ContactEKF(pm, channels, noise_std=std, noise=noise, adaptive_R=estimated_noise)
+    return ContactEKF(pm, channels, noise_std=std, noise=noise, adaptive_R=estimated_noise,
+                      prior_check_sd=prior_check_sd)
 
 
 def true_c_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
@@ -117,7 +119,8 @@ def true_c_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = No
 
 def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
                        channels=('delta', 'v'), start: int = 0, mass: float = 1.0, effect=None,
-                       c_prior_std: float = 0.3, estimated_noise: bool = False) -> dict:
+                       c_prior_std: float = 0.3, estimated_noise: bool = False,
+                       prior_check_sd: float = 2.0) -> dict:
     """The identifiability floor of the damping estimate: the EKF with the true process model
     (c_n and the effect) that adapts what the learned observer adapts (c, and the effect's scale
     when there is one), starting at the truth with the learned observer's prior spread and random
@@ -126,11 +129,11 @@ def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNo
     so no observer of these measurements can be held to the damping target there.
     estimated_noise: the noise not given but estimated online from the same start guess as the
     learned observer's (observer.process.initial_noise_guess): the floor of an observer that has
-    to learn the noise too."""
+    to learn the noise too. prior_check_sd: as the learned observer's (observer_ekf)."""
     from dataclasses import replace
     pm = truth_process_model(material, effect, mass)
     pm = replace(pm, c_prior_std=float(c_prior_std), n_params=2 if pm.has_effect else 1)
-    f = observer_ekf(pm, channels, noise_std, noise or ProcessNoise(), estimated_noise)
+    f = observer_ekf(pm, channels, noise_std, noise or ProcessNoise(), estimated_noise, prior_check_sd)
     return run_filter(f, t, f_ext, measured, start)
 
 

@@ -34,11 +34,16 @@ def _settings(cfg: dict):
     return tuple(obs['channels']), float(obs['c_prior_std']), float(obs['nis_alpha'])
 
 
+def _check_sd(cfg: dict) -> float:
+    """The prior check's threshold of every adapting filter (the node's prior_check_sd)."""
+    return float(cfg['observer'].get('prior_check_sd', 2.0))
+
+
 def classical_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise) -> dict:
     ch, c_std, _ = _settings(cfg)
     m, c = es.series.material, es.case
     pm = ProcessModel.lugre(m, c.c0_factor * m.c_n, c_std)
-    f = bl.observer_ekf(pm, ch, es.noise_std, noise)
+    f = bl.observer_ekf(pm, ch, es.noise_std, noise, prior_check_sd=_check_sd(cfg))
     return run_filter(f, es.series.t, es.series.f_ext, es.series.measured, c.start)
 
 
@@ -50,7 +55,7 @@ def learned_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Cal
     of given."""
     ch = _settings(cfg)[0]
     pm = process_for(descriptor_of or es.series.material)
-    f = bl.observer_ekf(pm, ch, es.noise_std, noise, estimated_noise)
+    f = bl.observer_ekf(pm, ch, es.noise_std, noise, estimated_noise, _check_sd(cfg))
     return run_filter(f, es.series.t, es.series.f_ext, es.series.measured, es.case.start)
 
 
@@ -65,7 +70,8 @@ def run_methods(es: EvalStream, cfg: dict, noise: ProcessNoise, process_for: Opt
            'ekf_lugre': classical_ekf(es, cfg, noise)}
     if process_for is not None:     # the damping target's floor (identifiability), beside the learned
         floor = functools.partial(bl.true_structure_ekf, s.material, s.t, s.measured, s.f_ext, es.noise_std,
-                                  noise, ch, c.start, effect=c.effect, c_prior_std=_settings(cfg)[1])
+                                  noise, ch, c.start, effect=c.effect, c_prior_std=_settings(cfg)[1],
+                                  prior_check_sd=_check_sd(cfg))
         out['ekf_true_adapt'] = floor()
         out['ekf_true_adapt_auto'] = floor(estimated_noise=True)      # its twin for the noise estimated
         out['learned'] = learned_ekf(es, cfg, noise, process_for)
