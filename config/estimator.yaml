@@ -31,7 +31,7 @@ contact_estimator:
     noise_guess_weight: 0.3     # estimated noise: the start guess weighs 0.3 of a sample in the running mean
     c_prior: 0.0                # prior damping [N s/m]; 0 = material table / learned c_hat(e)
     c_prior_std: 0.3            # prior 1 sigma of log(c / c_prior)
-    prior_check_sd: 2.0         # re-centre a prior this many prior sd off the estimate once, 0.5 s into contact (0 = off)
+    prior_check_sd: 1.0         # re-centre a prior this many prior sd off the estimate once, 0.5 s into contact (0 = off)
     damping_walk: 0.001         # random walk of log(c) [1/sqrt(s)] (0 = constant damping)
     damping_walk_excitation: 3.0   # full walk and damping update from 3 noise stds of v up, in proportion below (0 = always)
     nis_window: 1.0             # s: NIS chi-square window (model-mismatch WARN)

@@ -52,7 +52,7 @@ observer:
   c_prior_std: 0.3         # prior 1 sigma of log(c / c_prior)
   b_prior_std: 0.3         # prior 1 sigma of the log scale of the learned effect (b2, b3, residual)
   nis_alpha: 1.0e-3
-  prior_check_sd: 2.0      # prior check threshold of every adapting filter (the node's prior_check_sd; 0 = off)
+  prior_check_sd: 1.0      # prior check threshold of every adapting filter (the node's prior_check_sd; 0 = off)
 # The reachable verdict beside the strict one (observer/targets.py): a failing case does not count
 # there when the floor (true model) fails the limit too and the learned observer is within 1.1x of
 # it, or, in the comparisons between two estimators, when the learned F_n error is at most this

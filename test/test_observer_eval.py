@@ -248,6 +248,6 @@ def test_the_prior_check_threshold_reaches_every_adapting_filter(tmp_path, monke
     made, make = [], bl.observer_ekf
     monkeypatch.setattr(bl, 'observer_ekf', lambda *a, **kw: made.append(make(*a, **kw)) or made[-1])
     evaluation.run_methods(es, cfg, ProcessNoise(), lambda m: ProcessModel.lugre(m, 1.3 * m.c_n))
-    assert sorted(f.check.k_sd for f in made) == [0.5] * 5 + [2.0]
+    assert sorted(f.check.k_sd for f in made) == [0.5] * 5 + [1.0]
     classical = made[1]         # started 30 % off (0.87-1.19 prior sd): re-centred at 0.5 sd
     assert classical.model.c_prior != es.series.material.c_n and classical.check.recentred == 1

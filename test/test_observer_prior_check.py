@@ -34,6 +34,21 @@ def test_a_far_prior_ends_where_a_near_one_does(seed):
     assert gap(far_off) > 2.5e-3
 
 
+def test_the_default_threshold_recentres_a_prior_one_to_two_sd_off():
+    """A prior 1.45x c_n (1.24 prior sd): re-centred at the default threshold, 1 prior sd (chosen
+    on the validation set, docs/results/observer_val/prior_sweep.md), and then within 0.1 % of the
+    estimate from a prior 1.3x c_n (measured 0.04 %); left alone at 2."""
+    s, std = stream(OFF_TREND, sigma=0.02, seed=2, t_end=5.0, forcing=ONSET_PUSH)
+    after = s.t >= 2.5
+    near, _ = _c(s, std, 1.3)
+    c1, f1 = _c(s, std, 1.45)
+    c2, f2 = _c(s, std, 1.45, prior_check_sd=2.0)
+    assert f1.check.k_sd == 1.0 and f1.check.recentred == 1 and 1.0 < f1.check.last_distance < 2.0
+    assert f2.check.recentred == 0
+    gap = lambda c: np.max(np.abs(c[after] / near[after] - 1.0))
+    assert gap(c1) < 1e-3 and not np.array_equal(c1, c2)
+
+
 def test_a_prior_that_fits_is_never_touched():
     s, std = stream(OFF_TREND, sigma=0.02, seed=0, t_end=5.0, forcing=ONSET_PUSH)
     f = ContactEKF(ProcessModel.lugre(OFF_TREND, 1.3 * OFF_TREND.c_n), noise_std=std[:2])

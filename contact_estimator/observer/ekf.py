@@ -70,7 +70,7 @@ class ContactEKF:
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
                  excitation_update: bool = True, noise_estimator: str = 'innovation',
                  warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT,
-                 excitation_posterior: bool = True, prior_check_sd: float = 2.0):
+                 excitation_posterior: bool = True, prior_check_sd: float = 1.0):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]

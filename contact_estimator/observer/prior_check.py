@@ -20,7 +20,8 @@ is. The check (`PriorCheck`):
 
 It is empirical Bayes (the prior's mean taken from the data it then meets), done once, so that
 the estimate from then on is the one a prior centred near the truth would give. window 0.5 s and
-k_sd 2 were chosen on the validation set (config/observer_val.yaml; README, Observer). Cost: one state
+k_sd 1 were chosen on the validation set (config/observer_val.yaml; k_sd 2 until 2026-12-24, 0.5
+tried: docs/results/observer_val/prior_sweep.md). Cost: one state
 copy per anchor, and once per reset a rerun of at most anchor_every + window s of updates (at
 1 kHz and the defaults about 750 updates, tens of ms, once).
 """
@@ -35,7 +36,7 @@ STATE_KEYS = ('x', 'P', 'R', 'adapter', 'warm', '_force', '_t_since_reset', '_qt
 class PriorCheck:
     """The check of one filter (see the module docstring); window None: off."""
 
-    def __init__(self, window=0.5, k_sd: float = 2.0, anchor_every: float = 0.25,
+    def __init__(self, window=0.5, k_sd: float = 1.0, anchor_every: float = 0.25,
                  onset_ratio: float = 0.9):
         self.window = None if window is None else float(window)
         self.k_sd, self.anchor_every = float(k_sd), float(anchor_every)

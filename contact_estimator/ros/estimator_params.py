@@ -61,7 +61,7 @@ PARAMS = [
     Param('c_prior', 0.0, 'float',
           'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
     Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
-    Param('prior_check_sd', 2.0, 'float',
+    Param('prior_check_sd', 1.0, 'float',
           'observer: 0.5 s after the damping starts to be learned, a prior more than this many prior sd '
           'from the estimate is re-centred on it once and the contact so far filtered again (a learned '
           'prior far off for a material off the table; 0 = off)'),

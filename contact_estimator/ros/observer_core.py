@@ -179,7 +179,7 @@ class ObserverSettings:
     noise_estimator: str = 'innovation'       # observer.adaptive_noise.ESTIMATORS
     noise_warmup: int = 30                    # ContactEKF warmup (adaptive noise only)
     noise_guess_weight: float = GUESS_WEIGHT  # observer.adaptive_noise.NoiseAdapter guess_weight
-    prior_check_sd: float = 2.0               # observer.prior_check.PriorCheck k_sd (0 = off)
+    prior_check_sd: float = 1.0               # observer.prior_check.PriorCheck k_sd (0 = off)
 
     def __post_init__(self):
         ch = tuple(self.channels)
