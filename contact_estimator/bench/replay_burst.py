@@ -7,16 +7,26 @@ uneven counts (2000 ... 74), so the busiest one exceeds the publishers' history 
 Each run starts the recorder (our recorder node), replays the bag at rate 1 and compares what the
 recorder wrote, read back with the mcap library, with the bag: lost = messages of the bag missing
 from the recording, per run. Goal: 0 lost in every one of 20 consecutive runs (quick: 3).
+
+Under load (`under_load`): the same round trip beside LOAD_HOGS busy-loop processes, alternating
+the recorder's default drain_timeout with the 3 s drain it had before 2026-12-24 (the baseline,
+measured in the same run): on a stop the recorder is thousands of messages behind, and what it
+drains after the stop is logged ('drained N messages in S s').
 """
 import os
+import re
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
-from typing import Dict
+from typing import Dict, Optional
 
 from contact_estimator.bags.writer import BagWriter
 
 RUNS, QUICK_RUNS = 20, 3
+LOAD_RUNS, QUICK_LOAD_RUNS, LOAD_HOGS = 8, 1, 8        # per setting, alternating
+OLD_DRAIN_S = 3.0          # the recorder's fixed drain limit before drain_timeout
 # topic -> (type, message count): 6074 messages in all
 TOPICS = {
     '/burst/strings': ('std_msgs/msg/String', 2000),
@@ -87,15 +97,17 @@ def read_counts(path: Path) -> Dict[str, int]:
     return counts
 
 
-def round_trip(bag: Path, env: Dict[str, str], workdir: Path, tag: str, timeout: float = 60.0) -> dict:
-    """Record while replaying `bag`; {'lost', 'recorded', 'wall_s', 'bag'} of the run."""
+def round_trip(bag: Path, env: Dict[str, str], workdir: Path, tag: str, timeout: float = 60.0,
+               recorder_params: Optional[dict] = None) -> dict:
+    """Record while replaying `bag`; {'lost', 'recorded', 'wall_s', 'bag', 'drained'} of the run
+    (drained: what the recorder wrote after the stop, from its log)."""
     from contact_estimator.ros.launch import node_output, start_node, stop_node, wait_node
     out = workdir / f'{tag}_bag'
     quiet = ('--disable-rosout-logs',)
     t0 = time.perf_counter()
     rec = start_node('recorder_node', 'contact_recorder',
-                     {'output': str(out), 'topics': ['/burst/*'], 'discovery_period': 0.2},
-                     env, workdir, f'{tag}_recorder', quiet)
+                     {'output': str(out), 'topics': ['/burst/*'], 'discovery_period': 0.2,
+                      **(recorder_params or {})}, env, workdir, f'{tag}_recorder', quiet)
     try:
         rep = start_node('replay_node', 'contact_replay',
                          {'source': 'bag', 'bag_path': str(bag), 'wait_for_subscribers': ['*=1'],
@@ -111,8 +123,35 @@ def round_trip(bag: Path, env: Dict[str, str], workdir: Path, tag: str, timeout:
     recorded = read_counts(out)
     expected = {topic: n for topic, (_ty, n) in TOPICS.items()}
     lost = {t: n - recorded.get(t, 0) for t, n in expected.items() if recorded.get(t, 0) != n}
+    drained = re.search(r'drained (\d+) messages in ([0-9.]+) s', node_output(rec))
     return {'lost': sum(lost.values()), 'lost_by_topic': lost, 'recorded': sum(recorded.values()),
-            'wall_s': round(wall, 3), 'bag': str(out), 'replay_log': node_output(rep)[-400:]}
+            'wall_s': round(wall, 3), 'bag': str(out), 'replay_log': node_output(rep)[-400:],
+            'drained': [int(drained.group(1)), float(drained.group(2))] if drained else None}
+
+
+def under_load(bag: Path, env: Dict[str, str], work: Path, runs: int) -> dict:
+    """Round trips beside LOAD_HOGS busy loops, alternating the default drain_timeout with the
+    old 3 s limit: lost messages and what was drained after the stop, per setting."""
+    settings = {'default': {}, f'drain {OLD_DRAIN_S:g} s (before 2026-12-24)': {'drain_timeout': OLD_DRAIN_S}}
+    hogs = [subprocess.Popen([sys.executable, '-c', 'while True: pass']) for _ in range(LOAD_HOGS)]
+    out = {name: {'lost_per_run': [], 'drained_per_run': []} for name in settings}
+    try:
+        for i in range(runs):
+            for name, params in settings.items():
+                res = round_trip(bag, env, work, f'load{i}_{len(out[name]["lost_per_run"])}_'
+                                 f'{"old" if params else "new"}', recorder_params=params)
+                out[name]['lost_per_run'].append(res['lost'])
+                out[name]['drained_per_run'].append(res['drained'])
+                print(f'[replay_burst] under load, {name}: run {i + 1}/{runs} lost {res["lost"]}, '
+                      f'drained {res["drained"]}', flush=True)
+    finally:
+        for h in hogs:
+            h.kill()
+            h.wait(timeout=10)
+    for v in out.values():
+        v['runs_with_loss'] = sum(1 for n in v['lost_per_run'] if n)
+    return {'hogs': LOAD_HOGS, 'runs_per_setting': runs, 'settings': out,
+            'goal': '0 lost in every run with the default', 'goal_met': not out['default']['runs_with_loss']}
 
 
 def run(quick: bool = False) -> dict:
@@ -135,10 +174,12 @@ def run(quick: bool = False) -> dict:
                   f'({res["wall_s"]} s)', flush=True)
             results.append(res)
         lost = [r['lost'] for r in results]
+        loaded = under_load(bag, env, work, QUICK_LOAD_RUNS if quick else LOAD_RUNS)
         return {'runs': runs, 'messages_per_run': sum(expected.values()), 'topics': len(expected),
                 'bag_files': len(list(bag.glob('*.mcap'))), 'lost_per_run': lost,
                 'runs_with_loss': sum(1 for n in lost if n), 'wall_s_per_run': [r['wall_s'] for r in results],
-                'goal': '0 lost in every run', 'goal_met': not any(lost)}
+                'goal': '0 lost in every run, idle and under load',
+                'goal_met': not any(lost) and loaded['goal_met'], 'under_load': loaded}
     finally:
         if own is not None:
             own.__exit__(None, None, None)
