@@ -53,8 +53,11 @@ def test_lbfgs_restarts_after_a_stall_and_lowers_the_loss():
     """An L-BFGS round that stops on tolerance_change (its line search stalled in float32) is
     restarted with a fresh history while max_iter is not spent (schedule.stage3.restarts).
 
-    Measured (quick preset, dense data of materials 1, 3, 4 over 1 s, seed 0, 1 thread): the first
-    round stalls at 253 of 400 iterations (loss 9.1e-3), the restart goes on to 400 iterations.
+    Measured (quick preset, dense data of materials 1, 3, 4 over 1 s, seed 0, 1 thread): with the
+    default tolerance_change 1e-9 a round stalls only where the line search reaches float32
+    resolution, which depends on the CPU's float32 kernels: at 253 of 400 iterations on the AMX
+    host of earlier sessions, not within 400 on an AMD EPYC (2026-12-24). With 1e-6 (here): the
+    first round stops after 3 iterations (loss 0.070), the restarts go on for 357 and 1 (0.0052).
     """
     from contact_estimator.config import deep_update, load_config
     from contact_estimator.data.synthetic import synthetic_contact_data
@@ -65,8 +68,8 @@ def test_lbfgs_restarts_after_a_stall_and_lowers_the_loss():
                        dataset_cfg=dcfg)
 
     def stage3(restarts, s1=None):
-        cfg = training_config('quick', overrides={'schedule': {'stage3': {'max_iter': 400,
-                                                                         'restarts': restarts}}})
+        cfg = training_config('quick', overrides={'schedule': {'stage3': {
+            'max_iter': 400, 'restarts': restarts, 'tolerance_change': 1e-6}}})
         s1 = s1 or train_stage1(ds, cfg, seed=0, progress=False)
         return s1, train_model(ds, 'pinn', cfg, seed=0, progress=False, stage1=s1).history['stage3']
     s1, plain = stage3(0)
