@@ -104,4 +104,7 @@ def test_every_cell_keeps_its_trained_model_and_it_predicts_the_figures(quick_st
     model = ContactModel.load(quick_study / 'cells' / f'{fig["id"]}.pt')
     name = str(arrays['zs_names'][0])
     pred = model.predict(model.material(name), arrays['t'].astype(np.float64))
-    np.testing.assert_allclose(pred.delta, arrays['zs_pred'][0][:, 0], rtol=1e-5, atol=1e-9)
+    # float32: the worker (other threads, another reduction order) and this process agree to a
+    # few ulp of the channel's scale (measured: 2.9e-9 apart at a value of 1.1e-4, AMD EPYC)
+    want = arrays['zs_pred'][0][:, 0]
+    np.testing.assert_allclose(pred.delta, want, rtol=1e-5, atol=1e-6 * float(np.abs(want).max()))
