@@ -298,3 +298,20 @@ def test_recorder_stop_writes_the_backlog_up_to_drain_timeout(tmp_path, rclpy_co
     assert got['full'] == (0, n), got
     assert got['cut'][0] == 0 and got['cut'][1] < n // 2, got
     assert got['none'][0] == 0 and got['none'][1] == 0, got
+
+
+def test_drain_says_whether_its_limit_left_messages_waiting(tmp_path, rclpy_context):
+    """node_runtime.drain on the recorder's backlog: at 1 ms it stops with messages still waiting
+    (cut), then with 10 s it writes the rest and reports no cut; the two together are the burst."""
+    from contact_estimator.ros.node_runtime import drain
+    n = 3000
+    rec, executor, talker, topic = _drain_rig(rclpy_context, tmp_path, 'flag', 10.0, n)
+    try:
+        first, _s, cut = drain(executor, lambda: rec.received, 0.001)
+        rest, _s, cut_rest = drain(executor, lambda: rec.received, 10.0)
+    finally:
+        rec.writer.close()
+        executor.shutdown(timeout_sec=5)
+        rec.destroy_node()
+        talker.destroy_node()
+    assert cut and not cut_rest and first < n // 2 and first + rest == n == rec.received

@@ -223,13 +223,15 @@ def drain(executor, counter: Callable[[], int], max_s: float, idle_slices: int =
           slice_s: float = 0.02) -> Tuple[int, float, bool]:
     """Spin until `counter()` (messages handled so far) stays unchanged for `idle_slices` slices,
     or for at most `max_s` s. Returns (messages handled, seconds, True if it stopped at max_s with
-    messages still arriving: what the middleware holds beyond that is not handled)."""
+    a message still waiting: what the middleware holds beyond that is not handled)."""
     import time
     t0 = time.monotonic()
     deadline, start, idle = t0 + max_s, counter(), 0
     while idle < idle_slices:
-        if time.monotonic() >= deadline:
-            return counter() - start, time.monotonic() - t0, True
+        if time.monotonic() >= deadline:     # one more look: is anything still waiting?
+            before = counter()
+            executor.spin_once(timeout_sec=0.0)
+            return counter() - start, time.monotonic() - t0, counter() != before
         before = counter()
         executor.spin_once(timeout_sec=slice_s)
         idle = idle + 1 if counter() == before else 0

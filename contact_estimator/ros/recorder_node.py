@@ -238,7 +238,7 @@ class ContactRecorder(Node):
             log = self.get_logger()
             (log.warning if cut else log.info)(
                 f'drained {n} messages in {secs:.2f} s after the stop'
-                + (f'; stopped at drain_timeout ({limit:g} s) with messages still arriving: '
+                + (f'; stopped at drain_timeout ({limit:g} s) with messages still waiting: '
                    'those are not in the bag' if cut else ''))
         for sub in list(self.subs.values()):
             self.destroy_subscription(sub)
