@@ -19,6 +19,7 @@ import numpy as np
 
 from contact_estimator.observer.ekf import CHANNELS, ContactEKF, run_filter
 from contact_estimator.observer.force import ForceInterpolator
+from contact_estimator.observer.prior_check import K_SD
 from contact_estimator.observer.process import ProcessModel, ProcessNoise, initial_noise_guess
 
 
@@ -97,7 +98,7 @@ def truth_process_model(material, effect=None, mass: float = 1.0) -> ProcessMode
 
 
 def observer_ekf(pm: ProcessModel, channels, noise_std, noise: ProcessNoise = None,
-                 estimated_noise: bool = False, prior_check_sd: float = 1.0) -> ContactEKF:
+                 estimated_noise: bool = False, prior_check_sd: float = K_SD) -> ContactEKF:
     """A ContactEKF of `pm` on the measured `channels`, given the stream's noise (noise_std: one
     1 sigma per channel of CHANNELS), or with estimated_noise learning it online from
     observer.process.initial_noise_guess (the node's default); prior_check_sd: its prior check's
@@ -120,7 +121,7 @@ def true_c_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = No
 def true_structure_ekf(material, t, measured, f_ext, noise_std, noise: ProcessNoise = None,
                        channels=('delta', 'v'), start: int = 0, mass: float = 1.0, effect=None,
                        c_prior_std: float = 0.3, estimated_noise: bool = False,
-                       prior_check_sd: float = 1.0) -> dict:
+                       prior_check_sd: float = K_SD) -> dict:
     """The identifiability floor of the damping estimate: the EKF with the true process model
     (c_n and the effect) that adapts what the learned observer adapts (c, and the effect's scale
     when there is one), starting at the truth with the learned observer's prior spread and random

@@ -48,7 +48,7 @@ from contact_estimator.observer import covariance
 from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT, NoiseAdapter, Warmup, rerun_warmup
 from contact_estimator.observer.estimate import ESTIMATE_FIELDS, Estimate, run_filter
 from contact_estimator.observer.force import ForceInterpolator, z_split, z_step
-from contact_estimator.observer.prior_check import PriorCheck
+from contact_estimator.observer.prior_check import K_SD, PriorCheck
 from contact_estimator.observer.process import ProcessModel, ProcessNoise, excited_share
 
 CHANNELS = ('delta', 'v', 'z')
@@ -70,7 +70,7 @@ class ContactEKF:
                  lam_h_max: float = 0.5, gate: Optional[float] = 3.0, gate_time: float = 0.2,
                  excitation_update: bool = True, noise_estimator: str = 'innovation',
                  warmup: int = 30, noise_guess_weight: float = GUESS_WEIGHT,
-                 excitation_posterior: bool = True, prior_check_sd: float = 1.0):
+                 excitation_posterior: bool = True, prior_check_sd: float = K_SD):
         self.model = model
         self.channels = tuple(channels)
         unknown = [c for c in self.channels if c not in CHANNELS]

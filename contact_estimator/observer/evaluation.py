@@ -36,7 +36,7 @@ def _settings(cfg: dict):
 
 def _check_sd(cfg: dict) -> float:
     """The prior check's threshold of every adapting filter (the node's prior_check_sd)."""
-    return float(cfg['observer'].get('prior_check_sd', 1.0))
+    return float(cfg['observer']['prior_check_sd'])
 
 
 def classical_ekf(es: EvalStream, cfg: dict, noise: ProcessNoise) -> dict:

@@ -28,6 +28,8 @@ copy per anchor, and once per reset a rerun of at most anchor_every + window s o
 import copy
 import math
 
+# the threshold in prior sd (ContactEKF, the node's prior_check_sd, the evaluation config)
+K_SD = 1.0
 # the filter state that a rerun restores (ContactEKF attributes; R is adapter.R, copied together)
 STATE_KEYS = ('x', 'P', 'R', 'adapter', 'warm', '_force', '_t_since_reset', '_qth_step', 'qa',
               'qz', 'qth', 'v_excite', 'resets', 'phi')
@@ -36,7 +38,7 @@ STATE_KEYS = ('x', 'P', 'R', 'adapter', 'warm', '_force', '_t_since_reset', '_qt
 class PriorCheck:
     """The check of one filter (see the module docstring); window None: off."""
 
-    def __init__(self, window=0.5, k_sd: float = 1.0, anchor_every: float = 0.25,
+    def __init__(self, window=0.5, k_sd: float = K_SD, anchor_every: float = 0.25,
                  onset_ratio: float = 0.9):
         self.window = None if window is None else float(window)
         self.k_sd, self.anchor_every = float(k_sd), float(anchor_every)

@@ -8,6 +8,7 @@ read-only `qos_overrides.<topic>.subscription.{history,depth,reliability,durabil
 import math
 
 from contact_estimator.observer.adaptive_noise import GUESS_WEIGHT
+from contact_estimator.observer.prior_check import K_SD
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS
 from contact_estimator.ros.estimator_core import BACKENDS, DEFAULT_LIMITS, MODES, InputLimits
 from contact_estimator.ros.health import HealthRules
@@ -61,7 +62,7 @@ PARAMS = [
     Param('c_prior', 0.0, 'float',
           'observer: prior damping c_n [N s/m] (0 = the material table, or the learned c_hat(e) of model_path)'),
     Param('c_prior_std', 0.3, 'float', 'observer: prior 1 sigma of log(c / c_prior) (online identification)'),
-    Param('prior_check_sd', 1.0, 'float',
+    Param('prior_check_sd', K_SD, 'float',
           'observer: 0.5 s after the damping starts to be learned, a prior more than this many prior sd '
           'from the estimate is re-centred on it once and the contact so far filtered again (a learned '
           'prior far off for a material off the table; 0 = off)'),

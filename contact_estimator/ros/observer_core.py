@@ -24,6 +24,7 @@ from types import SimpleNamespace
 from typing import Optional
 
 from contact_estimator.observer.adaptive_noise import ESTIMATORS, GUESS_WEIGHT
+from contact_estimator.observer.prior_check import K_SD
 from contact_estimator.physics.lugre import CONE_EPSILON
 from contact_estimator.physics.materials import DESCRIPTOR_KEYS, Material
 
@@ -179,7 +180,7 @@ class ObserverSettings:
     noise_estimator: str = 'innovation'       # observer.adaptive_noise.ESTIMATORS
     noise_warmup: int = 30                    # ContactEKF warmup (adaptive noise only)
     noise_guess_weight: float = GUESS_WEIGHT  # observer.adaptive_noise.NoiseAdapter guess_weight
-    prior_check_sd: float = 1.0               # observer.prior_check.PriorCheck k_sd (0 = off)
+    prior_check_sd: float = K_SD              # observer.prior_check.PriorCheck k_sd (0 = off)
 
     def __post_init__(self):
         ch = tuple(self.channels)
