@@ -249,7 +249,8 @@ def test_recorder_help_and_bad_parameters(ros_env):
 
 def _drain_rig(ctx, tmp_path, tag, drain_timeout, n):
     """An in-process recorder that has matched a reliable publisher, and `n` messages published and
-    acknowledged (in the recorder's DDS reader, none taken yet): (recorder, executor, publisher)."""
+    acknowledged (in the recorder's DDS reader, none taken yet): (recorder, executor, talker node,
+    topic)."""
     from rclpy.duration import Duration
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.node import Node

@@ -138,8 +138,8 @@ def under_load(bag: Path, env: Dict[str, str], work: Path, runs: int) -> dict:
     try:
         for i in range(runs):
             for name, params in settings.items():
-                res = round_trip(bag, env, work, f'load{i}_{len(out[name]["lost_per_run"])}_'
-                                 f'{"old" if params else "new"}', recorder_params=params)
+                res = round_trip(bag, env, work, f'load{i}_{"old" if params else "new"}',
+                                 recorder_params=params)
                 out[name]['lost_per_run'].append(res['lost'])
                 out[name]['drained_per_run'].append(res['drained'])
                 print(f'[replay_burst] under load, {name}: run {i + 1}/{runs} lost {res["lost"]}, '
