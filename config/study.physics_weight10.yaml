@@ -16,6 +16,8 @@ grid:
 ude:
   conditions: []
 training:
+  preset: null             # the schedule its committed run (docs/results/physics_weight10) had, the
+                           # default before the preset `converged` (config/study.lbfgs1000.yaml)
   overrides: {runtime: {threads: 1}, loss: {physics: {weight: 10.0}}}
 figures:
   condition: {density: sparse, noise: 0.01, scope: interp}

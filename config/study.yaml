@@ -25,10 +25,13 @@ ude:
   v_range: [-0.3, 0.3]     # c_n_hat = least-squares slope of g(v) over this range [m/s]
   v_points: 61
 
-# Training configuration: config/training.yaml, then the named preset (null: the full schedule of
-# issue 4), then `overrides` deep-merged on top.
+# Training configuration: config/training.yaml, then the named preset, then `overrides` deep-merged
+# on top. The default is the preset `converged` (config/training.converged.yaml: L-BFGS up to 5000
+# iterations with up to 10 restarts after a float32 stall; the committed run is
+# docs/results/converged). null: the full schedule of issue 4 with 1000 L-BFGS iterations and no
+# restart, the previous round's default (config/study.lbfgs1000.yaml, docs/results/rerun).
 training:
-  preset: null
+  preset: converged
   # one torch thread per cell (workers run in parallel; results depend on the thread count)
   overrides: {runtime: {threads: 1}}
 

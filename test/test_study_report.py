@@ -45,7 +45,8 @@ def test_report_only_rewrites_the_same_report(quick_study, tmp_path):
     assert (out / 'report.md').read_text() == (quick_study / 'report.md').read_text()
 
 
-@pytest.mark.parametrize('folder', ['docs/results', 'docs/results/physics_weight10', 'docs/results/rerun'])
+@pytest.mark.parametrize('folder', ['docs/results', 'docs/results/physics_weight10', 'docs/results/rerun',
+                                    'docs/results/converged'])
 def test_committed_report_renders_byte_identically_from_its_results(folder):
     """The committed report (its figure links: the PNGs committed next to it) is exactly what
     build_report makes of the committed results.json."""
@@ -69,10 +70,12 @@ def _section(report: str, title_start: str) -> str:
     return report[i:j if j > 0 else None]
 
 
-def test_the_paper_value_stands_beside_every_cell_the_paper_reports():
+@pytest.mark.parametrize('folder', ['docs/results', 'docs/results/converged'])
+def test_the_paper_value_stands_beside_every_cell_the_paper_reports(folder):
     """Every transcribed number of the paper's Tables 1/7, 2, 3 and 6 is in the paper column of
-    the matching row of the committed report; models and cells the paper lacks read '—'."""
-    report = (REPO / 'docs/results/report.md').read_text()
+    the matching row of the committed report (the first round's and the default run's); models
+    and cells the paper lacks read '—'."""
+    report = (REPO / folder / 'report.md').read_text()
     paper = load_yaml('study')['paper']
     names = {'data': 'data-only', 'pinn': 'PINN [paper]', 'pinn_penalty': 'PINN+penalty [paper]'}
     t1 = _section(report, 'Table 1 ')
