@@ -15,6 +15,16 @@ architecture:              # models.dynamics.ARCHITECTURE_DEFAULTS
   s0: 100.0                # c_hat scale s, initialised to 100 N s/m
   a_max: 0.5               # cap of the dimensionless nonlinear damping coefficients a2, a3
   w_max: 1.0               # cap of the residual weights |w_j|
+  # critical: every damping term in units of the critical damping 2 sqrt(k m) (relative to the
+  # training set's geometric-mean k), so the heads learn damping ratios and c_hat grows as sqrt(k)
+  # beyond the table's k instead of levelling off at its edge; fixed: in N s/m and F_REF units
+  # (before the fourteenth session; checkpoints without the key load as fixed)
+  damping_scale: critical
+  # reference: the residual's velocity scale is one kinetic scale F_REF / sqrt(k_ref m) for every
+  # material, so an elastic-force x velocity term (Hunt-Crossley: lambda = 1.5 alpha k) has a
+  # weight that does not vary with k; material: F_REF / sqrt(k m) per material (before; checkpoints
+  # without the key load as material)
+  residual_v_scale: reference
 shooting:
   channels: [delta, v]     # measured channels in the loss (z too: [delta, v, z], if measured)
   window: 20               # samples per window (0.2 s at 100 Hz), integrated from the measured state

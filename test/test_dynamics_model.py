@@ -111,3 +111,43 @@ def test_checkpoint_round_trip_and_refusals(tmp_path):
         load_dynamics(tmp_path / 'junk.pt')
     with pytest.raises(FileNotFoundError):
         load_dynamics(tmp_path / 'missing.pt')
+
+
+def test_damping_ratio_and_reference_residual_scales(tmp_path):
+    """damping_scale critical multiplies c_hat by sqrt(k / k_ref) and divides a2, a3 by it (every
+    damping term in units of the critical damping), k_ref the table's geometric-mean k; the
+    residual's velocity scale is F_REF / sqrt(k_ref m) for every material under 'reference'. A
+    checkpoint without the keys (written before them) loads with the earlier scales."""
+    from contact_estimator.physics.lugre import F_REF
+    new = _model()
+    old = _model(damping_scale='fixed', residual_v_scale='material')
+    old.load_state_dict(new.state_dict())
+    with torch.no_grad():
+        new.damping.h_nl[-1].bias.fill_(-1.0)
+        old.damping.h_nl[-1].bias.fill_(-1.0)
+    mats = [material(n) for n in ('material_1', 'material_5', 'outside_1', 'outside_3')]
+    desc = np.array([m.descriptor() for m in mats])
+    k = desc[:, 0]
+    k_ref = float(np.exp(np.mean(np.log([m.k for m in TABLE]))))
+    assert float(new.k_ref()) == pytest.approx(k_ref, rel=1e-12)
+    cn, co = new.coefficients(desc), old.coefficients(desc)
+    r = np.sqrt(k / k_ref)
+    np.testing.assert_allclose(cn['c_hat'].detach().numpy(), co['c_hat'].detach().numpy() * r,
+                               rtol=1e-12)
+    for a in ('a2', 'a3'):
+        np.testing.assert_allclose(cn[a].detach().numpy(), co[a].detach().numpy() / r, rtol=1e-12)
+    np.testing.assert_allclose(cn['v_res'].numpy(), F_REF / np.sqrt(k_ref) * np.ones(4), rtol=1e-12)
+    np.testing.assert_allclose(co['v_res'].numpy(), F_REF / np.sqrt(k), rtol=1e-12)
+    for key in ('damping_scale', 'residual_v_scale'):
+        with pytest.raises(ValueError, match=key):
+            DynamicsModel({key: 'other'})
+    # a checkpoint of the earlier format: its architecture block has neither key
+    cfg = {'architecture': dict(old.arch)}
+    path = save_dynamics(tmp_path / 'old.pt', old, cfg, TABLE[:3])
+    blob = torch.load(path, weights_only=True)
+    arch = {k: v for k, v in blob['architecture'].items()
+            if k not in ('damping_scale', 'residual_v_scale')}
+    torch.save({**blob, 'architecture': arch}, path)
+    back = load_dynamics(path)
+    assert (back.arch['damping_scale'], back.arch['residual_v_scale']) == ('fixed', 'material')
+    assert back.process_coefficients(mats[3]) == old.process_coefficients(mats[3])

@@ -14,6 +14,14 @@ F_REF / sqrt(k m) (a kinetic scale); forces in units of F_REF.
 - damping 'monotone': g = v c_hat(e) + F_REF (a2(e) y|y| + a3(e) y^3), a2, a3 = a_max sigmoid(.) in
   (0, a_max): odd and strictly increasing in v (dissipative, no spurious equilibria); the cap
   bounds the stiffness the terms can add.
+- damping_scale 'critical' (default): c_hat, a2 and a3 above are multiplied by sqrt(k / k_ref)
+  (a2, a3 divided: v_ref ~ 1/k), i.e. every damping term is in units of the critical damping
+  2 sqrt(k m), relative to k_ref = the training set's geometric-mean k; the heads learn damping
+  ratios. 'fixed': as written above (checkpoints written before the key load as 'fixed').
+- residual_v_scale 'reference' (default): the residual's y_r = v / v_res with one v_res =
+  F_REF / sqrt(k_ref m) for every material, so that a force elastic x velocity (Hunt-Crossley's
+  lambda = 1.5 alpha k) is a weight alpha that does not vary with k; 'material': v_res of each
+  material's k, as below (checkpoints written before the key load as 'material').
 - residual: r = F_REF sum_j w_j(e) phi_j(x, y_r) over the dictionary BASIS_NAMES (products up to
   order 3 not already in g: x y and |x| y hold a Hunt-Crossley term); w_j = w_max tanh(head_j(e)) /
   s_j with s_j the rms of phi_j over the training data (`basis_scale`), the head's last layer
@@ -54,7 +62,12 @@ BASIS_NAMES = ('x*y', '|x|*y', 'x^2', 'x|x|', 'x^3', 'x^2*y')
 N_BASIS = len(BASIS_NAMES)
 ARCHITECTURE_DEFAULTS = {'damping': 'monotone', 'residual': True, 'dim': 16,
                          'encoder_hidden': [32, 32], 'head_hidden': [16], 's0': 100.0,
-                         'a_max': 0.5, 'w_max': 1.0, 'mass': 1.0}
+                         'a_max': 0.5, 'w_max': 1.0, 'mass': 1.0, 'damping_scale': 'critical',
+                         'residual_v_scale': 'reference'}
+DAMPING_SCALES = ('critical', 'fixed')
+RESIDUAL_V_SCALES = ('reference', 'material')
+# checkpoints written before the keys existed were trained with the earlier scales
+LEGACY_ARCHITECTURE = {'damping_scale': 'fixed', 'residual_v_scale': 'material'}
 
 
 def _mlp(sizes, final=None):
@@ -137,6 +150,12 @@ class DynamicsModel(nn.Module):
             raise ValueError(f'unknown dynamics architecture keys {sorted(unknown)}')
         self.arch = {**ARCHITECTURE_DEFAULTS, **(arch or {})}
         a = self.arch
+        if a['damping_scale'] not in DAMPING_SCALES:
+            raise ValueError(f"damping_scale must be one of {DAMPING_SCALES}, "
+                             f"got {a['damping_scale']!r}")
+        if a['residual_v_scale'] not in RESIDUAL_V_SCALES:
+            raise ValueError(f"residual_v_scale must be one of {RESIDUAL_V_SCALES}, "
+                             f"got {a['residual_v_scale']!r}")
         self.mass = float(a['mass'])
         self.encoder = DescriptorEncoder(int(a['dim']), a['encoder_hidden'])
         self.damping = Damping(a['damping'], int(a['dim']), a['head_hidden'], float(a['s0']),
@@ -160,7 +179,8 @@ class DynamicsModel(nn.Module):
         materials with stiffness k (arrays of one shape)."""
         k = torch.as_tensor(k, dtype=torch.float64)
         x = torch.as_tensor(delta, dtype=torch.float64) * k / F_REF
-        y = torch.as_tensor(v, dtype=torch.float64) * torch.sqrt(k * self.mass) / F_REF
+        k_res = self.k_ref().expand_as(k) if self.arch['residual_v_scale'] == 'reference' else k
+        y = torch.as_tensor(v, dtype=torch.float64) * torch.sqrt(k_res * self.mass) / F_REF
         rms = torch.sqrt((basis_torch(x.reshape(-1), y.reshape(-1)) ** 2).mean(0))
         self.basis_scale.copy_(torch.clamp(rms, min=1e-6))
 
@@ -171,14 +191,30 @@ class DynamicsModel(nn.Module):
         e = self.encoder(desc)
         k, v_s = desc[:, 0], desc[:, 3]
         a2, a3 = self.damping.nonlinear(e)
+        c_hat = self.damping.coefficient(e)
+        if self.arch['damping_scale'] == 'critical':
+            # every damping term in units of the critical damping 2 sqrt(k m), relative to the
+            # training set's reference stiffness k_ref (the geometric mean of its k, so that s0
+            # keeps its meaning there): the heads learn damping ratios, whose extrapolation beyond
+            # the table's k follows sqrt(k) instead of levelling off at its edge
+            r = torch.sqrt(k / self.k_ref())
+            c_hat, a2, a3 = c_hat * r, a2 / r, a3 / r
         if self.residual is not None:
             w = self.w_max * torch.tanh(self.residual(e)) * self.w_mask / self.basis_scale
         else:
             w = torch.zeros(desc.shape[0], N_BASIS, dtype=torch.float64)
-        return {'k': k, 'v_s': v_s, 'c_hat': self.damping.coefficient(e),
+        # the residual's velocity scale: one kinetic scale F_REF / sqrt(k_ref m) for every material
+        # ('reference': a term elastic force x velocity, Hunt-Crossley's lambda = 1.5 alpha k, is a
+        # weight alpha that does not vary with k) or each material's own ('material')
+        k_res = self.k_ref().expand_as(k) if self.arch['residual_v_scale'] == 'reference' else k
+        return {'k': k, 'v_s': v_s, 'c_hat': c_hat,
                 'a2': a2 * self.a_mask[0], 'a3': a3 * self.a_mask[1], 'w': w,
                 'd_ref': F_REF / k, 'v_ref': F_REF * OMEGA_REF / k,
-                'v_res': F_REF / torch.sqrt(k * self.mass)}
+                'v_res': F_REF / torch.sqrt(k_res * self.mass)}
+
+    def k_ref(self):
+        """The reference stiffness of `damping_scale: critical`: exp of the encoder's mean log k."""
+        return torch.exp(self.encoder.mean[0])
 
     def c_hat(self, desc):
         return self.coefficients(desc)['c_hat']
@@ -261,7 +297,7 @@ def load_dynamics(path, expected_config: Optional[dict] = None) -> DynamicsModel
         raise ValueError(f'{path}: not a dynamics-model checkpoint (format {fmt!r}){hint}')
     check_identity(ckpt, path, FORMAT_VERSION, expected_config)
     try:
-        model = DynamicsModel(ckpt['architecture'])
+        model = DynamicsModel({**LEGACY_ARCHITECTURE, **ckpt['architecture']})
         model.load_state_dict(ckpt['state_dict'], strict=True)
     except (RuntimeError, ValueError, KeyError, TypeError) as exc:
         raise ValueError(f'{path}: weights do not fit the stored architecture: {exc}') from exc
