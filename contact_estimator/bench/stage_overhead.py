@@ -1,0 +1,116 @@
+"""Benchmark: where a cell's training time goes against its compute floor, stage by stage.
+
+The study's wall time is about 5x its compute floor (bench study_time: the state-net row evaluations
+times the bare forward + backward of one row, bench.training._bare_row_us). This area splits one
+cell's training into its stages and sets each against the floor of the rows it evaluated:
+    stage 1 (data only, Adam mini-batches), stage 2 (physics, Adam mini-batches), stage 3 (L-BFGS,
+    full batch),
+and times one full-batch objective step (forward + backward of every loss term) of dense data
+against the floor of its rows, so that the cost of the net itself is told apart from the fixed
+cost of a step (autograd, AdamW, the embedding and scaling nets, losses: a few ms whatever the
+batch). One thread, the process alone; the bare row time is the median of five measurements
+spread over the run (it moves by tens of per cent on a shared host).
+
+Full mode: the sparse, sigma 0.01, interp PINN [paper] cell of seed 0 with the training preset
+`paper` (1000 L-BFGS iterations), and the dense objective step. Quick mode: the quick preset on
+the same data (a smoke run).
+"""
+import statistics
+import time
+
+import torch
+
+from contact_estimator.bench.training import _bare_row_us
+from contact_estimator.config import load_yaml
+from contact_estimator.data.protocol import build_dataset
+from contact_estimator.data.synthetic import synthetic_contact_data
+from contact_estimator.models.networks import ContactNet
+from contact_estimator.physics.materials import load_materials
+from contact_estimator.training.config import training_config
+from contact_estimator.training.objective import Objective, Problem
+from contact_estimator.training.trainer import train_model
+
+STAGES = ('stage1', 'stage2', 'stage3')
+
+
+def _dataset(density: str):
+    dcfg = load_yaml('dataset')
+    return build_dataset(synthetic_contact_data(load_materials(), dcfg), density, 0.01, 'interp',
+                         seed=0, dataset_cfg=dcfg)
+
+
+def full_batch_step(ds, cfg: dict, reps: int) -> dict:
+    """Seconds of one full-batch PINN objective step (forward + backward) and its rows."""
+    prob = Problem(ds, 'pinn', cfg, 'paper')
+    torch.manual_seed(0)
+    net = ContactNet(cfg['architecture'])
+    net.k_ref.copy_(prob.k_ref)
+    obj = Objective(net, prob, 'pinn', cfg)
+    params = list(net.parameters())
+
+    def step():
+        for p in params:
+            p.grad = None
+        obj.terms(physics=True, penalty=False)['total'].backward()
+    for _ in range(3):
+        step()
+    n0, t0 = obj.n_evals, time.process_time()
+    for _ in range(reps):
+        step()
+    return {'rows': (obj.n_evals - n0) // reps, 'seconds': (time.process_time() - t0) / reps}
+
+
+def run(quick: bool = False) -> dict:
+    old = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        cfg = training_config('quick' if quick else 'paper', overrides={'runtime': {'threads': 1}})
+        rows_us = [_bare_row_us(cfg)]
+        sparse = _dataset('sparse')
+        t0, c0 = time.perf_counter(), time.process_time()
+        model = train_model(sparse, 'pinn', cfg, seed=0, collocation='paper', progress=False)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        rows_us.append(_bare_row_us(cfg))
+        dense = _dataset('dense')
+        step = full_batch_step(dense, cfg, 3 if quick else 20)
+        rows_us += [_bare_row_us(cfg) for _ in range(3)]
+    finally:
+        torch.set_num_threads(old)
+    row_us = statistics.median(rows_us)
+    hist = model.history
+    stages = {}
+    for name in STAGES:
+        st = hist.get(name) or {}
+        ev = int(st.get('net_evaluations') or 0)
+        sec = float(st.get('seconds') or 0.0)
+        floor = ev * row_us * 1e-6
+        stages[name] = {'seconds_wall': round(sec, 2), 'net_evaluations': ev,
+                        'floor_s': round(floor, 3),
+                        'ratio_vs_floor': round(sec / floor, 2) if floor else None}
+    s2 = cfg['schedule']['stage2']
+    s1 = cfg['schedule']['stage1']
+    n_ev = int(hist.get('net_evaluations') or 0)
+    floor_all = n_ev * row_us * 1e-6
+    step_floor = step['rows'] * row_us * 1e-6
+    return {
+        'cell': 'sparse, sigma 0.01, interp, pinn [paper], seed 0', 'preset': cfg.get('preset'),
+        'threads': 1, 'n_train': len(sparse.train),
+        'batching': {'stage1': {k: s1.get(k) for k in ('batch_size', 'min_batches')},
+                     'stage2': {k: s2.get(k) for k in ('batch_size', 'min_batches')}},
+        'bare_row_us': {'measurements': [round(x, 3) for x in rows_us], 'median': round(row_us, 3)},
+        'cell_wall_s': round(wall, 2), 'cell_cpu_s': round(cpu, 2), 'net_evaluations': n_ev,
+        'cell_floor_s': round(floor_all, 2),
+        'ratio_cell_cpu_vs_floor': round(cpu / floor_all, 2) if floor_all else None,
+        'stages': stages,
+        'dense_full_batch_step': {'rows': step['rows'], 'ms': round(step['seconds'] * 1e3, 2),
+                                  'floor_ms': round(step_floor * 1e3, 2),
+                                  'ratio_vs_floor': round(step['seconds'] / step_floor, 2)},
+        'note': 'stage seconds are wall time of the process alone (1 thread: wall ~ CPU); the '
+                'floor is the net rows of the stage times the bare row time',
+    }
+
+
+if __name__ == '__main__':  # pragma: no cover
+    import json
+    import sys
+    print(json.dumps(run(quick='--quick' in sys.argv), indent=2))
