@@ -13,7 +13,8 @@ architecture:              # models.dynamics.ARCHITECTURE_DEFAULTS
   encoder_hidden: [32, 32]
   head_hidden: [16]
   s0: 100.0                # c_hat scale s, initialised to 100 N s/m
-  a_max: 0.5               # cap of the dimensionless nonlinear damping coefficients a2, a3
+  a_max: 0.5               # cap of the dimensionless nonlinear damping coefficients a2, a3 (at
+                           # k_ref under damping_scale critical: the cap scales as sqrt(k_ref / k))
   w_max: 1.0               # cap of the residual weights |w_j|
   # critical: every damping term in units of the critical damping 2 sqrt(k m) (relative to the
   # training set's geometric-mean k), so the heads learn damping ratios and c_hat grows as sqrt(k)

@@ -179,7 +179,7 @@ class DynamicsModel(nn.Module):
         materials with stiffness k (arrays of one shape)."""
         k = torch.as_tensor(k, dtype=torch.float64)
         x = torch.as_tensor(delta, dtype=torch.float64) * k / F_REF
-        k_res = self.k_ref().expand_as(k) if self.arch['residual_v_scale'] == 'reference' else k
+        k_res = self._residual_k(k)
         y = torch.as_tensor(v, dtype=torch.float64) * torch.sqrt(k_res * self.mass) / F_REF
         rms = torch.sqrt((basis_torch(x.reshape(-1), y.reshape(-1)) ** 2).mean(0))
         self.basis_scale.copy_(torch.clamp(rms, min=1e-6))
@@ -203,18 +203,21 @@ class DynamicsModel(nn.Module):
             w = self.w_max * torch.tanh(self.residual(e)) * self.w_mask / self.basis_scale
         else:
             w = torch.zeros(desc.shape[0], N_BASIS, dtype=torch.float64)
-        # the residual's velocity scale: one kinetic scale F_REF / sqrt(k_ref m) for every material
-        # ('reference': a term elastic force x velocity, Hunt-Crossley's lambda = 1.5 alpha k, is a
-        # weight alpha that does not vary with k) or each material's own ('material')
-        k_res = self.k_ref().expand_as(k) if self.arch['residual_v_scale'] == 'reference' else k
         return {'k': k, 'v_s': v_s, 'c_hat': c_hat,
                 'a2': a2 * self.a_mask[0], 'a3': a3 * self.a_mask[1], 'w': w,
                 'd_ref': F_REF / k, 'v_ref': F_REF * OMEGA_REF / k,
-                'v_res': F_REF / torch.sqrt(k_res * self.mass)}
+                'v_res': F_REF / torch.sqrt(self._residual_k(k) * self.mass)}
 
     def k_ref(self):
         """The reference stiffness of `damping_scale: critical`: exp of the encoder's mean log k."""
         return torch.exp(self.encoder.mean[0])
+
+    def _residual_k(self, k):
+        """The stiffness of the residual's velocity scale v_res = F_REF / sqrt(k m): k_ref for
+        every material ('reference': a term elastic force x velocity, Hunt-Crossley's lambda =
+        1.5 alpha k, is a weight alpha that does not vary with k) or each material's own k
+        ('material')."""
+        return self.k_ref().expand_as(k) if self.arch['residual_v_scale'] == 'reference' else k
 
     def c_hat(self, desc):
         return self.coefficients(desc)['c_hat']
