@@ -9,15 +9,17 @@ def test_stage_ratios_are_each_stage_against_its_own_rows():
     out = stage_overhead.run(quick=True)
     row_us = out['bare_row_us']['median']
     assert len(out['bare_row_us']['measurements']) == 5 and row_us > 0
-    stages = out['stages']
+    assert set(out['cells']) == {'sparse'}
+    cell = out['cells']['sparse']
+    stages = cell['stages']
     assert set(stages) == set(stage_overhead.STAGES)
     for st in stages.values():
         assert st['net_evaluations'] > 0 and st['seconds_wall'] > 0
         assert st['floor_s'] == pytest.approx(st['net_evaluations'] * row_us * 1e-6, abs=1e-3)
         assert st['ratio_vs_floor'] == pytest.approx(st['seconds_wall'] / st['floor_s'], rel=0.02)
     # the stages' rows are the cell's rows, and the stages run inside the cell's time
-    assert sum(st['net_evaluations'] for st in stages.values()) == out['net_evaluations']
-    assert sum(st['seconds_wall'] for st in stages.values()) <= out['cell_wall_s']
+    assert sum(st['net_evaluations'] for st in stages.values()) == cell['net_evaluations']
+    assert sum(st['seconds_wall'] for st in stages.values()) <= cell['cell_wall_s']
     step = out['dense_full_batch_step']
-    assert step['rows'] > out['n_train'] and step['ms'] > 0
+    assert step['rows'] > cell['n_train'] and step['ms'] > 0
     assert step['ratio_vs_floor'] == pytest.approx(step['ms'] / step['floor_ms'], rel=0.02)

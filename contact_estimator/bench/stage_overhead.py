@@ -11,9 +11,9 @@ cost of a step (autograd, AdamW, the embedding and scaling nets, losses: a few m
 batch). One thread, the process alone; the bare row time is the median of five measurements
 spread over the run (it moves by tens of per cent on a shared host).
 
-Full mode: the sparse, sigma 0.01, interp PINN [paper] cell of seed 0 with the training preset
-`paper` (1000 L-BFGS iterations), and the dense objective step. Quick mode: the quick preset on
-the same data (a smoke run).
+Full mode: the sigma 0.01, interp PINN [paper] cells of seed 0 on sparse and on dense data with
+the training preset `paper` (1000 L-BFGS iterations), and the dense objective step. Quick mode:
+the sparse cell with the quick preset (a smoke run).
 """
 import statistics
 import time
@@ -60,48 +60,59 @@ def full_batch_step(ds, cfg: dict, reps: int) -> dict:
     return {'rows': (obj.n_evals - n0) // reps, 'seconds': (time.process_time() - t0) / reps}
 
 
-def run(quick: bool = False) -> dict:
-    old = torch.get_num_threads()
-    torch.set_num_threads(1)
-    try:
-        cfg = training_config('quick' if quick else 'paper', overrides={'runtime': {'threads': 1}})
-        rows_us = [_bare_row_us(cfg)]
-        sparse = _dataset('sparse')
-        t0, c0 = time.perf_counter(), time.process_time()
-        model = train_model(sparse, 'pinn', cfg, seed=0, collocation='paper', progress=False)
-        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-        rows_us.append(_bare_row_us(cfg))
-        dense = _dataset('dense')
-        step = full_batch_step(dense, cfg, 3 if quick else 20)
-        rows_us += [_bare_row_us(cfg) for _ in range(3)]
-    finally:
-        torch.set_num_threads(old)
-    row_us = statistics.median(rows_us)
-    hist = model.history
-    stages = {}
+def _stages(hist: dict, row_us: float) -> dict:
+    out = {}
     for name in STAGES:
         st = hist.get(name) or {}
         ev = int(st.get('net_evaluations') or 0)
         sec = float(st.get('seconds') or 0.0)
         floor = ev * row_us * 1e-6
-        stages[name] = {'seconds_wall': round(sec, 2), 'net_evaluations': ev,
-                        'floor_s': round(floor, 3),
-                        'ratio_vs_floor': round(sec / floor, 2) if floor else None}
-    s2 = cfg['schedule']['stage2']
-    s1 = cfg['schedule']['stage1']
-    n_ev = int(hist.get('net_evaluations') or 0)
-    floor_all = n_ev * row_us * 1e-6
+        out[name] = {'seconds_wall': round(sec, 2), 'net_evaluations': ev,
+                     'floor_s': round(floor, 3),
+                     'ratio_vs_floor': round(sec / floor, 2) if floor else None}
+    return out
+
+
+def run(quick: bool = False) -> dict:
+    old = torch.get_num_threads()
+    torch.set_num_threads(1)
+    densities = ('sparse',) if quick else ('sparse', 'dense')
+    trained = {}
+    try:
+        cfg = training_config('quick' if quick else 'paper', overrides={'runtime': {'threads': 1}})
+        rows_us = [_bare_row_us(cfg)]
+        data = {d: _dataset(d) for d in ('sparse', 'dense')}
+        for density in densities:
+            t0, c0 = time.perf_counter(), time.process_time()
+            model = train_model(data[density], 'pinn', cfg, seed=0, collocation='paper',
+                                progress=False)
+            trained[density] = (model.history, time.perf_counter() - t0,
+                                time.process_time() - c0)
+            rows_us.append(_bare_row_us(cfg))
+        step = full_batch_step(data['dense'], cfg, 3 if quick else 20)
+        rows_us += [_bare_row_us(cfg) for _ in range(4 - len(densities))]
+    finally:
+        torch.set_num_threads(old)
+    row_us = statistics.median(rows_us)
+    cells = {}
+    for density, (hist, wall, cpu) in trained.items():
+        n_ev = int(hist.get('net_evaluations') or 0)
+        floor_all = n_ev * row_us * 1e-6
+        cells[density] = {'cell': f'{density}, sigma 0.01, interp, pinn [paper], seed 0',
+                          'n_train': len(data[density].train), 'cell_wall_s': round(wall, 2),
+                          'cell_cpu_s': round(cpu, 2), 'net_evaluations': n_ev,
+                          'cell_floor_s': round(floor_all, 2),
+                          'ratio_cell_cpu_vs_floor': round(cpu / floor_all, 2) if floor_all
+                          else None,
+                          'stages': _stages(hist, row_us)}
+    s1, s2 = cfg['schedule']['stage1'], cfg['schedule']['stage2']
     step_floor = step['rows'] * row_us * 1e-6
     return {
-        'cell': 'sparse, sigma 0.01, interp, pinn [paper], seed 0', 'preset': cfg.get('preset'),
-        'threads': 1, 'n_train': len(sparse.train),
+        'preset': cfg.get('preset'), 'threads': 1,
         'batching': {'stage1': {k: s1.get(k) for k in ('batch_size', 'min_batches')},
                      'stage2': {k: s2.get(k) for k in ('batch_size', 'min_batches')}},
         'bare_row_us': {'measurements': [round(x, 3) for x in rows_us], 'median': round(row_us, 3)},
-        'cell_wall_s': round(wall, 2), 'cell_cpu_s': round(cpu, 2), 'net_evaluations': n_ev,
-        'cell_floor_s': round(floor_all, 2),
-        'ratio_cell_cpu_vs_floor': round(cpu / floor_all, 2) if floor_all else None,
-        'stages': stages,
+        'cells': cells,
         'dense_full_batch_step': {'rows': step['rows'], 'ms': round(step['seconds'] * 1e3, 2),
                                   'floor_ms': round(step_floor * 1e3, 2),
                                   'ratio_vs_floor': round(step['seconds'] / step_floor, 2)},
