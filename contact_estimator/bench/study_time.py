@@ -18,8 +18,8 @@ training schedule on (sparse, sigma 0.01, interp) with every learned method, `pa
 seeds 0 and 1 (2 stage-1 groups, 8 cells), run on the embedded Ray instance alternately without
 and with stage-1 sharing (U S, then S U: drift on a shared machine cancels in the median), the
 1-minute load average at the start and end of each run. Checks that both runs give the same
-records. Also the committed full default run (docs/results/results.json) against its floor where
-its cells record their evaluations.
+records. Also the committed full default run (docs/results/converged/results.json) against its
+floor (its cells record their evaluations and CPU time).
 Quick mode: the `--quick` grid's interp group, one pair (a smoke run).
 """
 import json
@@ -167,8 +167,11 @@ def summarise(runs, ratios, identical, workers: int, row_us: float) -> dict:
                 _median(shared, 'vs_floor', 'ratio_wall_slots_vs_cpu')}
 
 
-def committed_run(row_us: float, path: Path = REPO / 'docs' / 'results' / 'results.json') -> dict:
-    """The committed full default run: its measured wall time against its compute floor."""
+def committed_run(row_us: float,
+                  path: Path = REPO / 'docs' / 'results' / 'converged' / 'results.json') -> dict:
+    """The committed full default run (docs/results/converged): its measured wall time and its
+    cells' CPU time against its compute floor. Its wall time spans every session it ran in,
+    pauses included; the CPU ratio is the one to read."""
     if not path.exists():
         return {'note': f'{path} not found'}
     results = json.loads(path.read_text())
@@ -176,8 +179,20 @@ def committed_run(row_us: float, path: Path = REPO / 'docs' / 'results' / 'resul
     if not runs:
         return {'note': 'no run log in the committed results'}
     wall = sum(r['wall_s'] for r in runs)
-    out = floor_ratio(evaluations(results), wall, int(runs[-1]['workers']), row_us)
+    ev = evaluations(results)
+    out = floor_ratio(ev, wall, int(runs[-1]['workers']), row_us)
     out.update(runs=len(runs), load_during_run=[r.get('load') for r in runs])
+    logged = sum(int(r.get('ok') or 0) for r in runs)
+    if logged < ev['cells']:
+        # a run resumed across sessions keeps the log of its last runs only: their wall time
+        # is not the study's
+        for key in ('ratio_wall_vs_floor_shared', 'ratio_wall_vs_floor_unshared',
+                    'ratio_wall_slots_vs_cpu'):
+            out[key] = None
+        out['note'] = (f'the run log covers {logged} of its {ev["cells"]} cells (resumed across '
+                       'sessions): no wall-time ratio; the cells\' CPU against the floor is the '
+                       'measure (ratio_cpu_vs_floor)')
+        return out
     if not out['net_evaluations']:
         out['note'] = ('its cells predate the evaluation counts (no net_evaluations): no floor; '
                        'the issue quotes 60 min against a floor of 33 min (1.8x) for it')
