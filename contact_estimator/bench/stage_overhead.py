@@ -33,10 +33,11 @@ from contact_estimator.training.trainer import train_model
 STAGES = ('stage1', 'stage2', 'stage3')
 
 
-def _dataset(density: str):
+def _datasets(densities) -> dict:
+    """The sigma 0.01, interp datasets of seed 0 per density, from one ground truth."""
     dcfg = load_yaml('dataset')
-    return build_dataset(synthetic_contact_data(load_materials(), dcfg), density, 0.01, 'interp',
-                         seed=0, dataset_cfg=dcfg)
+    truth = synthetic_contact_data(load_materials(), dcfg)
+    return {d: build_dataset(truth, d, 0.01, 'interp', seed=0, dataset_cfg=dcfg) for d in densities}
 
 
 def full_batch_step(ds, cfg: dict, reps: int) -> dict:
@@ -81,7 +82,7 @@ def run(quick: bool = False) -> dict:
     try:
         cfg = training_config('quick' if quick else 'paper', overrides={'runtime': {'threads': 1}})
         rows_us = [_bare_row_us(cfg)]
-        data = {d: _dataset(d) for d in ('sparse', 'dense')}
+        data = _datasets(('sparse', 'dense'))
         for density in densities:
             t0, c0 = time.perf_counter(), time.process_time()
             model = train_model(data[density], 'pinn', cfg, seed=0, collocation='paper',
