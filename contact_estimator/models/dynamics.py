@@ -150,12 +150,10 @@ class DynamicsModel(nn.Module):
             raise ValueError(f'unknown dynamics architecture keys {sorted(unknown)}')
         self.arch = {**ARCHITECTURE_DEFAULTS, **(arch or {})}
         a = self.arch
-        if a['damping_scale'] not in DAMPING_SCALES:
-            raise ValueError(f"damping_scale must be one of {DAMPING_SCALES}, "
-                             f"got {a['damping_scale']!r}")
-        if a['residual_v_scale'] not in RESIDUAL_V_SCALES:
-            raise ValueError(f"residual_v_scale must be one of {RESIDUAL_V_SCALES}, "
-                             f"got {a['residual_v_scale']!r}")
+        for key, allowed in (('damping_scale', DAMPING_SCALES),
+                             ('residual_v_scale', RESIDUAL_V_SCALES)):
+            if a[key] not in allowed:
+                raise ValueError(f'{key} must be one of {allowed}, got {a[key]!r}')
         self.mass = float(a['mass'])
         self.encoder = DescriptorEncoder(int(a['dim']), a['encoder_hidden'])
         self.damping = Damping(a['damping'], int(a['dim']), a['head_hidden'], float(a['s0']),
