@@ -19,7 +19,8 @@ def test_stage_ratios_are_each_stage_against_its_own_rows():
         assert st['ratio_vs_floor'] == pytest.approx(st['seconds_wall'] / st['floor_s'], rel=0.02)
     # the stages' rows are the cell's rows, and the stages run inside the cell's time
     assert sum(st['net_evaluations'] for st in stages.values()) == cell['net_evaluations']
-    assert sum(st['seconds_wall'] for st in stages.values()) <= cell['cell_wall_s']
+    # (each figure is rounded: the sum may exceed the cell's rounded time by the rounding alone)
+    assert sum(st['seconds_wall'] for st in stages.values()) <= cell['cell_wall_s'] + 0.01
     step = out['dense_full_batch_step']
     assert step['rows'] > cell['n_train'] and step['ms'] > 0
     assert step['ratio_vs_floor'] == pytest.approx(step['ms'] / step['floor_ms'], rel=0.02)

@@ -61,6 +61,12 @@ def full_batch_step(ds, cfg: dict, reps: int) -> dict:
     return {'rows': (obj.n_evals - n0) // reps, 'seconds': (time.process_time() - t0) / reps}
 
 
+def _sig(x: float, digits: int = 4) -> float:
+    """x to `digits` significant figures: a quick run's stages last milliseconds, where rounding
+    to fixed decimals left the JSON's ratio off its own seconds / floor by several per cent."""
+    return float(f'{x:.{digits}g}')
+
+
 def _stages(hist: dict, row_us: float) -> dict:
     out = {}
     for name in STAGES:
@@ -68,8 +74,8 @@ def _stages(hist: dict, row_us: float) -> dict:
         ev = int(st.get('net_evaluations') or 0)
         sec = float(st.get('seconds') or 0.0)
         floor = ev * row_us * 1e-6
-        out[name] = {'seconds_wall': round(sec, 2), 'net_evaluations': ev,
-                     'floor_s': round(floor, 3),
+        out[name] = {'seconds_wall': _sig(sec), 'net_evaluations': ev,
+                     'floor_s': _sig(floor),
                      'ratio_vs_floor': round(sec / floor, 2) if floor else None}
     return out
 
@@ -114,8 +120,8 @@ def run(quick: bool = False) -> dict:
                      'stage2': {k: s2.get(k) for k in ('batch_size', 'min_batches')}},
         'bare_row_us': {'measurements': [round(x, 3) for x in rows_us], 'median': round(row_us, 3)},
         'cells': cells,
-        'dense_full_batch_step': {'rows': step['rows'], 'ms': round(step['seconds'] * 1e3, 2),
-                                  'floor_ms': round(step_floor * 1e3, 2),
+        'dense_full_batch_step': {'rows': step['rows'], 'ms': _sig(step['seconds'] * 1e3),
+                                  'floor_ms': _sig(step_floor * 1e3),
                                   'ratio_vs_floor': round(step['seconds'] / step_floor, 2)},
         'note': 'stage seconds are wall time of the process alone (1 thread: wall ~ CPU); the '
                 'floor is the net rows of the stage times the bare row time',
