@@ -17,6 +17,16 @@ def test_stage_ratios_are_each_stage_against_its_own_rows():
         assert st['net_evaluations'] > 0 and st['seconds_wall'] > 0
         assert st['floor_s'] == pytest.approx(st['net_evaluations'] * row_us * 1e-6, abs=1e-3)
         assert st['ratio_vs_floor'] == pytest.approx(st['seconds_wall'] / st['floor_s'], rel=0.02)
+        # the split: the objective is timed inside the stage, above its own floor (the bare row
+        # is the net alone), and the parts add up to the stage's seconds
+        assert 0 < st['objective_s'] <= st['seconds_wall']
+        assert st['objective_vs_floor'] == pytest.approx(st['objective_s'] / st['floor_s'], rel=0.02)
+        parts = [st['objective_s'], st['rest_s']] + [st.get(k, 0.0) for k in ('optimizer_s',
+                                                                            'validation_s')]
+        assert sum(parts) == pytest.approx(st['seconds_wall'], rel=0.01, abs=1e-3)
+        assert sum(st['share'].values()) == pytest.approx(1.0, abs=0.01)
+    assert stages['stage1']['optimizer_s'] > 0 and stages['stage1']['validation_s'] > 0
+    assert 'optimizer_s' not in stages['stage3']
     # the stages' rows are the cell's rows, and the stages run inside the cell's time
     assert sum(st['net_evaluations'] for st in stages.values()) == cell['net_evaluations']
     # (each figure is rounded: the sum may exceed the cell's rounded time by the rounding alone)

@@ -11,8 +11,12 @@ cost of a step (autograd, AdamW, the embedding and scaling nets, losses: a few m
 batch). One thread, the process alone; the bare row time is the median of five measurements
 spread over the run (it moves by tens of per cent on a shared host).
 
+Each stage's seconds are split (training.stages records them): the objective (loss terms +
+backward) against the floor of its rows, the optimiser step, validation / early stopping, the rest.
+
 Full mode: the sigma 0.01, interp PINN [paper] cells of seed 0 on sparse and on dense data with
-the training preset `paper` (1000 L-BFGS iterations), and the dense objective step. Quick mode:
+the study's training preset (`converged`; `paper`: 1000 L-BFGS iterations, the committed run of
+2026-12-24), and the dense objective step. Quick mode:
 the sparse cell with the quick preset (a smoke run).
 """
 import statistics
@@ -74,19 +78,37 @@ def _stages(hist: dict, row_us: float) -> dict:
         ev = int(st.get('net_evaluations') or 0)
         sec = float(st.get('seconds') or 0.0)
         floor = ev * row_us * 1e-6
-        out[name] = {'seconds_wall': _sig(sec), 'net_evaluations': ev,
-                     'floor_s': _sig(floor),
-                     'ratio_vs_floor': round(sec / floor, 2) if floor else None}
+        obj_s = float(st.get('objective_s') or 0.0)
+        opt_s = st.get('optimizer_s')
+        val_s = float(st.get('validation_s') or 0.0)
+        row = {'seconds_wall': _sig(sec), 'net_evaluations': ev, 'floor_s': _sig(floor),
+               'ratio_vs_floor': round(sec / floor, 2) if floor else None,
+               # the split of the stage's seconds (training.stages): the objective (loss terms +
+               # backward) against the floor of its rows, and each other part as a share
+               'objective_s': _sig(obj_s),
+               'objective_vs_floor': round(obj_s / floor, 2) if floor else None}
+        if opt_s is not None:            # the Adam stages: the optimiser step timed apart
+            row['optimizer_s'] = _sig(float(opt_s))
+            row['validation_s'] = _sig(val_s)
+            rest = sec - obj_s - float(opt_s) - val_s
+        else:                            # L-BFGS: direction, line search and its own evaluations
+            rest = sec - obj_s
+        row['rest_s'] = _sig(max(rest, 0.0))
+        row['share'] = {k: round(v / sec, 3) if sec else None for k, v in (
+            ('objective', obj_s), ('optimizer', float(opt_s) if opt_s is not None else None),
+            ('validation', val_s if opt_s is not None else None), ('rest', max(rest, 0.0)))
+            if v is not None}
+        out[name] = row
     return out
 
 
-def run(quick: bool = False) -> dict:
+def run(quick: bool = False, preset: str = 'converged') -> dict:
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     densities = ('sparse',) if quick else ('sparse', 'dense')
     trained = {}
     try:
-        cfg = training_config('quick' if quick else 'paper', overrides={'runtime': {'threads': 1}})
+        cfg = training_config('quick' if quick else preset, overrides={'runtime': {'threads': 1}})
         rows_us = [_bare_row_us(cfg)]
         data = _datasets(('sparse', 'dense'))
         for density in densities:
@@ -124,11 +146,16 @@ def run(quick: bool = False) -> dict:
                                   'floor_ms': _sig(step_floor * 1e3),
                                   'ratio_vs_floor': round(step['seconds'] / step_floor, 2)},
         'note': 'stage seconds are wall time of the process alone (1 thread: wall ~ CPU); the '
-                'floor is the net rows of the stage times the bare row time',
+                'floor is the net rows of the stage times the bare row time; objective_s: loss '
+                'terms + backward (the L-BFGS closure), optimizer_s: clip + AdamW step, '
+                'validation_s: validation loss + early stopping each epoch, rest_s: the rest '
+                '(L-BFGS: its two-loop direction, line search and the loss before/after each '
+                'round)',
     }
 
 
 if __name__ == '__main__':  # pragma: no cover
     import json
     import sys
-    print(json.dumps(run(quick='--quick' in sys.argv), indent=2))
+    preset = sys.argv[sys.argv.index('--preset') + 1] if '--preset' in sys.argv else 'converged'
+    print(json.dumps(run(quick='--quick' in sys.argv, preset=preset), indent=2))

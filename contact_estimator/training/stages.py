@@ -105,7 +105,11 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
     stopper = EarlyStopping(st) if early_stopping and int(st.get('patience', 0) or 0) > 0 else None
     warmup = int(st.get('physics_warmup', 0) or 0) if physics else 0
     evals0 = obj.n_evals
-    t0 = time.perf_counter()
+    # where the stage's time goes (bench stage_overhead): the objective (loss terms + backward),
+    # the optimiser (clip + step), validation / early stopping; the rest is the loop's bookkeeping
+    split = {'objective_s': 0.0, 'optimizer_s': 0.0, 'validation_s': 0.0}
+    clock = time.perf_counter
+    t0 = clock()
     bar = progress_bar(epochs, name, progress)
     try:
         for epoch in range(epochs):
@@ -113,6 +117,7 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
             obj.phys_ramp = min(1.0, (epoch + 1) / warmup) if warmup else 1.0
             for batch in batches.epoch():
                 n_steps += 1
+                ta = clock()
                 opt.zero_grad(set_to_none=True)
                 terms = obj.terms(physics, penalty, update_weights=physics, batch=batch)
                 loss = terms['total']
@@ -120,9 +125,13 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
                     raise FloatingPointError(f'{name}: non-finite loss at epoch {epoch}: '
                                              f'{floats(terms)}')
                 loss.backward()
+                tb = clock()
                 if clip is not None:
                     nn.utils.clip_grad_value_(params, float(clip))
                 opt.step()
+                tc = clock()
+                split['objective_s'] += tb - ta
+                split['optimizer_s'] += tc - tb
                 for key, value in terms.items():
                     sums[key] = sums.get(key, 0.0) + float(value.detach())
             sums = {key: value / n_steps for key, value in sums.items()}
@@ -131,6 +140,7 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
             for key, value in sums.items():
                 if key != 'total':
                     hist['components'].setdefault(key, []).append(value)
+            tv = clock()
             val = obj.val_loss() if early_stopping else None
             if val is not None:
                 hist['val'].append(val)
@@ -143,8 +153,10 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
                     post['val'] = f'{val:.3g}'
                 bar.set_postfix(post, refresh=False)
             bar.update(1)
-            if stopper is not None and val is not None and stopper.update(epoch, val, net) \
-                    and epoch + 1 < epochs:
+            stop = stopper is not None and val is not None and stopper.update(epoch, val, net) \
+                and epoch + 1 < epochs
+            split['validation_s'] += clock() - tv
+            if stop:
                 hist['stopped_early'] = True
                 break
     finally:
@@ -153,7 +165,8 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
     if stopper is not None and stopper.best_state is not None:
         net.load_state_dict(stopper.best_state)
         hist['best_epoch'], hist['best_val'] = stopper.best_epoch, stopper.best
-    hist['seconds'] = time.perf_counter() - t0
+    hist['seconds'] = clock() - t0
+    hist.update(split)
     hist['net_evaluations'] = obj.n_evals - evals0
     hist['final'] = floats({k: v for k, v in obj.terms(physics, penalty).items()}) if params else {}
     if physics:
@@ -197,10 +210,17 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
                                  line_search_fn=st.get('line_search', 'strong_wolfe'))
     backup = copy.deepcopy(net.state_dict())
     bar = progress_bar(max_eval, 'stage3 L-BFGS', progress)
-    evals = {'n': 0, 'last': math.nan, 'nonfinite': False}
+    evals = {'n': 0, 'last': math.nan, 'nonfinite': False, 'objective_s': 0.0}
     opt = None
 
     def closure():
+        t_in = time.perf_counter()
+        try:
+            return _closure()
+        finally:
+            evals['objective_s'] += time.perf_counter() - t_in
+
+    def _closure():
         opt.zero_grad(set_to_none=True)
         loss = obj.terms(physics, penalty)['total']
         if not torch.isfinite(loss):
@@ -252,6 +272,7 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     hist.update(stop_reason=reason, n_iter=n_iter, func_evals=func_evals, loss_before=before,
                 loss_after=after_terms['total'], final=after_terms, grad_max=grad_max,
                 nonfinite_evals=evals['nonfinite'], seconds=time.perf_counter() - t0,
+                objective_s=evals['objective_s'],
                 net_evaluations=obj.n_evals - evals0, rounds=rounds)
     log.info('L-BFGS stopped: %s (%d iterations, %d evaluations, loss %.4g -> %.4g)',
              reason, n_iter, func_evals, before, after_terms['total'])
