@@ -4,7 +4,9 @@
 # Measured (bench single_material, seed 0, 1 thread, docs/bench/bench_single_material.json): on
 # dense data our one all-materials PINN is then no worse than a single-material DeepXDE-style
 # PINN on every training material; ~1.6x the paper configuration's training time (dense data).
-# Not the default yet: the committed study ran with 1000 iterations and no restart.
+# The study's preset (config/study.yaml: training.preset converged; its committed run is
+# docs/results/converged). `contact-estimator train` without --preset runs the paper configuration
+# (1000 iterations, no restart).
 extends: training
 preset: converged
 schedule:
