@@ -31,6 +31,12 @@ def test_stage_ratios_are_each_stage_against_its_own_rows():
     assert sum(st['net_evaluations'] for st in stages.values()) == cell['net_evaluations']
     # (each figure is rounded: the sum may exceed the cell's rounded time by the rounding alone)
     assert sum(st['seconds_wall'] for st in stages.values()) <= cell['cell_wall_s'] + 0.01
+    assert stages['stage3']['n_iter'] > 0 and stages['stage3']['rest_ms_per_iteration'] > 0
+    d = out['lbfgs_direction']
+    assert d['params'] > 0 and d['history_size'] == 50
+    assert d['history_mb'] == pytest.approx(2 * 50 * d['params'] * 4 / 1e6, abs=0.1)
+    # the two-loop reads the history twice: more time than one product that reads it once
+    assert d['two_loop_ms'] > d['one_gemv_ms'] > 0
     step = out['dense_full_batch_step']
     assert step['rows'] > cell['n_train'] and step['ms'] > 0
     assert step['ratio_vs_floor'] == pytest.approx(step['ms'] / step['floor_ms'], rel=0.02)

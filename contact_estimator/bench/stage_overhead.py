@@ -5,6 +5,8 @@ times the bare forward + backward of one row, bench.training._bare_row_us). This
 cell's training into its stages and sets each against the floor of the rows it evaluated:
     stage 1 (data only, Adam mini-batches), stage 2 (physics, Adam mini-batches), stage 3 (L-BFGS,
     full batch),
+times L-BFGS's two-loop direction at the net's size and history (`lbfgs_direction`: it reads
+the whole curvature history, twice, every iteration: memory traffic the floor does not count),
 and times one full-batch objective step (forward + backward of every loss term) of dense data
 against the floor of its rows, so that the cost of the net itself is told apart from the fixed
 cost of a step (autograd, AdamW, the embedding and scaling nets, losses: a few ms whatever the
@@ -65,6 +67,47 @@ def full_batch_step(ds, cfg: dict, reps: int) -> dict:
     return {'rows': (obj.n_evals - n0) // reps, 'seconds': (time.process_time() - t0) / reps}
 
 
+def lbfgs_direction(n_params: int, history: int, reps: int) -> dict:
+    """ms of L-BFGS's two-loop recursion (torch.optim.LBFGS's: a dot and an axpy per stored
+    pair, both loops) at the net's parameter count and the configured history, against one
+    matrix-vector product over the same 2 x history vectors (the least memory traffic that reads
+    them once). A full history is 2 x history x n_params float32: it does not fit a core's cache,
+    so both are bound by memory bandwidth, which the floor of net rows does not count."""
+    gen = torch.Generator().manual_seed(0)
+    dirs = [torch.randn(n_params, generator=gen) for _ in range(history)]
+    stps = [torch.randn(n_params, generator=gen) for _ in range(history)]
+    ro = [1.0 / d.dot(s) for d, s in zip(dirs, stps)]
+    g = torch.randn(n_params, generator=gen)
+    stacked = torch.stack(dirs + stps)
+
+    def two_loop():
+        al = [None] * history
+        q = g.neg()
+        for i in range(history - 1, -1, -1):
+            al[i] = stps[i].dot(q) * ro[i]
+            q.add_(dirs[i], alpha=-al[i])
+        r = q
+        for i in range(history):
+            be_i = dirs[i].dot(r) * ro[i]
+            r.add_(stps[i], alpha=al[i] - be_i)
+
+    def gemv():
+        stacked @ g
+
+    out = {'params': n_params, 'history_size': history,
+           'history_mb': round(2 * history * n_params * 4 / 1e6, 1)}
+    for name, fn in (('two_loop', two_loop), ('one_gemv', gemv)):
+        for _ in range(3):
+            fn()
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            fn()
+        out[f'{name}_ms'] = _sig((time.perf_counter() - t0) / reps * 1e3)
+    # each loop reads every stored vector once: twice the history per direction (MB / ms = GB/s)
+    out['two_loop_gb_per_s'] = _sig(2 * out['history_mb'] / out['two_loop_ms'], 3)
+    return out
+
+
 def _sig(x: float, digits: int = 4) -> float:
     """x to `digits` significant figures: a quick run's stages last milliseconds, where rounding
     to fixed decimals left the JSON's ratio off its own seconds / floor by several per cent."""
@@ -94,6 +137,9 @@ def _stages(hist: dict, row_us: float) -> dict:
         else:                            # L-BFGS: direction, line search and its own evaluations
             rest = sec - obj_s
         row['rest_s'] = _sig(max(rest, 0.0))
+        if st.get('n_iter'):
+            row['n_iter'], row['func_evals'] = int(st['n_iter']), int(st.get('func_evals') or 0)
+            row['rest_ms_per_iteration'] = _sig(max(rest, 0.0) / int(st['n_iter']) * 1e3)
         row['share'] = {k: round(v / sec, 3) if sec else None for k, v in (
             ('objective', obj_s), ('optimizer', float(opt_s) if opt_s is not None else None),
             ('validation', val_s if opt_s is not None else None), ('rest', max(rest, 0.0)))
@@ -119,6 +165,9 @@ def run(quick: bool = False, preset: str = 'converged') -> dict:
                                 time.process_time() - c0)
             rows_us.append(_bare_row_us(cfg))
         step = full_batch_step(data['dense'], cfg, 3 if quick else 20)
+        n_params = sum(p.numel() for p in ContactNet(cfg['architecture']).parameters())
+        direction = lbfgs_direction(n_params, int(cfg['schedule']['stage3'].get('history_size', 50)),
+                                    5 if quick else 50)
         rows_us += [_bare_row_us(cfg) for _ in range(4 - len(densities))]
     finally:
         torch.set_num_threads(old)
@@ -145,6 +194,7 @@ def run(quick: bool = False, preset: str = 'converged') -> dict:
         'dense_full_batch_step': {'rows': step['rows'], 'ms': _sig(step['seconds'] * 1e3),
                                   'floor_ms': _sig(step_floor * 1e3),
                                   'ratio_vs_floor': round(step['seconds'] / step_floor, 2)},
+        'lbfgs_direction': direction,
         'note': 'stage seconds are wall time of the process alone (1 thread: wall ~ CPU); the '
                 'floor is the net rows of the stage times the bare row time; objective_s: loss '
                 'terms + backward (the L-BFGS closure), optimizer_s: clip + AdamW step, '
