@@ -88,6 +88,26 @@ class EarlyStopping:
         return self.bad >= self.patience and epoch + 1 >= self.min_epochs
 
 
+def _adam_step(obj: Objective, opt, params, clip, flags, batch, split: dict, failure: str) -> dict:
+    """One mini-batch step (flags: physics, penalty); adds the seconds of the objective (loss
+    terms + backward) and of the optimiser (clip + step) to `split`."""
+    physics, penalty = flags
+    ta = time.perf_counter()
+    opt.zero_grad(set_to_none=True)
+    terms = obj.terms(physics, penalty, update_weights=physics, batch=batch)
+    loss = terms['total']
+    if not torch.isfinite(loss):
+        raise FloatingPointError(f'{failure}: {floats(terms)}')
+    loss.backward()
+    tb = time.perf_counter()
+    if clip is not None:
+        nn.utils.clip_grad_value_(params, float(clip))
+    opt.step()
+    split['objective_s'] += tb - ta
+    split['optimizer_s'] += time.perf_counter() - tb
+    return terms
+
+
 def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool,
                 progress: bool, log_every: int, early_stopping: bool, seed: int = 0) -> dict:
     net = obj.net
@@ -117,21 +137,8 @@ def adam_stage(obj: Objective, st: dict, name: str, physics: bool, penalty: bool
             obj.phys_ramp = min(1.0, (epoch + 1) / warmup) if warmup else 1.0
             for batch in batches.epoch():
                 n_steps += 1
-                ta = clock()
-                opt.zero_grad(set_to_none=True)
-                terms = obj.terms(physics, penalty, update_weights=physics, batch=batch)
-                loss = terms['total']
-                if not torch.isfinite(loss):
-                    raise FloatingPointError(f'{name}: non-finite loss at epoch {epoch}: '
-                                             f'{floats(terms)}')
-                loss.backward()
-                tb = clock()
-                if clip is not None:
-                    nn.utils.clip_grad_value_(params, float(clip))
-                opt.step()
-                tc = clock()
-                split['objective_s'] += tb - ta
-                split['optimizer_s'] += tc - tb
+                terms = _adam_step(obj, opt, params, clip, (physics, penalty), batch, split,
+                                   f'{name}: non-finite loss at epoch {epoch}')
                 for key, value in terms.items():
                     sums[key] = sums.get(key, 0.0) + float(value.detach())
             sums = {key: value / n_steps for key, value in sums.items()}
@@ -189,6 +196,33 @@ def _lbfgs_stop_reason(diverged, grad_max, tol_grad, n_iter, max_iter, func_eval
     return reason + (f' after {restarts} restart(s)' if restarts > 0 else '')
 
 
+def _lbfgs_closure(obj: Objective, flags, evals: dict, bar, holder: dict):
+    """The L-BFGS closure of the objective (flags: physics, penalty) for the optimiser in
+    holder['opt']: counts the evaluations in `evals` and adds the seconds spent in it (loss terms +
+    backward) to evals['objective_s']."""
+    physics, penalty = flags
+
+    def closure():
+        t_in = time.perf_counter()
+        try:
+            holder['opt'].zero_grad(set_to_none=True)
+            loss = obj.terms(physics, penalty)['total']
+            if not torch.isfinite(loss):
+                evals['nonfinite'] = True
+                # a huge finite value makes the line search back off instead of propagating NaN
+                return loss.detach().new_tensor(1e30).requires_grad_()
+            loss.backward()
+            evals['n'] += 1
+            evals['last'] = float(loss.detach())
+            if evals['n'] % 5 == 0:
+                bar.set_postfix({'loss': f'{evals["last"]:.4g}'}, refresh=False)
+            bar.update(1)
+            return loss
+        finally:
+            evals['objective_s'] += time.perf_counter() - t_in
+    return closure
+
+
 def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress: bool) -> dict:
     net = obj.net
     params = trainable(net)
@@ -211,30 +245,8 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     backup = copy.deepcopy(net.state_dict())
     bar = progress_bar(max_eval, 'stage3 L-BFGS', progress)
     evals = {'n': 0, 'last': math.nan, 'nonfinite': False, 'objective_s': 0.0}
-    opt = None
-
-    def closure():
-        t_in = time.perf_counter()
-        try:
-            return _closure()
-        finally:
-            evals['objective_s'] += time.perf_counter() - t_in
-
-    def _closure():
-        opt.zero_grad(set_to_none=True)
-        loss = obj.terms(physics, penalty)['total']
-        if not torch.isfinite(loss):
-            evals['nonfinite'] = True
-            # a huge finite value makes the line search back off instead of propagating NaN
-            loss = loss.detach().new_tensor(1e30).requires_grad_()
-            return loss
-        loss.backward()
-        evals['n'] += 1
-        evals['last'] = float(loss.detach())
-        if evals['n'] % 5 == 0:
-            bar.set_postfix({'loss': f'{evals["last"]:.4g}'}, refresh=False)
-        bar.update(1)
-        return loss
+    holder = {'opt': None}
+    closure = _lbfgs_closure(obj, (physics, penalty), evals, bar, holder)
 
     t0 = time.perf_counter()
     with torch.no_grad():
@@ -246,7 +258,7 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         # a round stops on tolerance_change when a line search stalls at float32 resolution; a
         # restart (fresh curvature history) goes on while iterations are left (`restarts`)
         for _ in range(restarts + 1):
-            opt = optimiser(max_iter - n_iter, max_eval - func_evals)
+            opt = holder['opt'] = optimiser(max_iter - n_iter, max_eval - func_evals)
             start = rounds[-1]['loss'] if rounds else before
             opt.step(closure)
             state = opt.state[opt._params[0]]
