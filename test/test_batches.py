@@ -99,3 +99,36 @@ def test_data_only_batches_are_the_same_for_every_collocation(small):
     # a physics stage of dense collocation batches the collocation rows too
     tr, co = next(iter(Batches(dense, 100, seed=2, physics=True).epoch()))
     assert len(co) > len(tr)
+
+
+def test_dense_collocation_of_the_training_materials_only(small):
+    """loss.physics.collocation_materials: `all` (default) collocates every stamp of every
+    material of the dataset, the held-out material's too; `training` only the materials with
+    training rows, and the stencil plan then evaluates only their grids. Counted here from the
+    raw series, not from the dataset's collocation rows."""
+    from contact_estimator.config import deep_update
+    from contact_estimator.training.objective import Objective, Problem
+    from contact_estimator.models.networks import ContactNet
+    data, dcfg = small
+    ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    cfg = training_config('quick')
+    grid = len(data.series[0].t)
+    trained = sorted(set(ds.train.material_index.tolist()))
+    held_out = [i for i, m in enumerate(ds.materials) if i not in trained]
+    assert held_out and len(trained) == 3
+    every = Problem(ds, 'pinn', cfg, 'dense')
+    assert len(every.coll) == len(ds.materials) * grid
+    only = Problem(ds, 'pinn', deep_update(cfg, {'loss': {'physics': {
+        'collocation_materials': 'training'}}}), 'dense')
+    assert len(only.coll) == len(trained) * grid
+    assert sorted(set(only.coll.mi.tolist())) == trained
+    for i in trained:                 # the same rows of each training material, in order
+        a, b = every.coll.mi == i, only.coll.mi == i
+        assert torch.equal(every.coll.t[a], only.coll.t[b])
+        assert torch.equal(every.coll.f_ext[a], only.coll.f_ext[b])
+    net = ContactNet(cfg['architecture'])
+    plan = Objective(net, only, 'pinn', cfg).plan(only.train, only.coll, True)
+    assert len(trained) * grid <= plan.n_points <= len(trained) * (grid + 2)
+    with pytest.raises(ValueError, match='collocation_materials'):
+        Problem(ds, 'pinn', deep_update(cfg, {'loss': {'physics': {
+            'collocation_materials': 'held_out'}}}), 'dense')

@@ -249,12 +249,14 @@ def summarise_seeds(out: dict, densities, seeds) -> dict:
 
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
-        reference_preset=None, seeds=(SEED,)) -> dict:
+        reference_preset=None, seeds=(SEED,), collocation_materials=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
     iterations (default: the training config's); `preset`: our training preset (default: the
     paper configuration; quick=True: `quick`); `reference_preset`: a second training of ours
-    with that preset beside each run (e.g. 'paper'), for the time ratio; `seeds`: one seed
+    with that preset beside each run (e.g. 'paper'), for the time ratio, with its own config's
+    collocation grids; `collocation_materials`: our dense collocation's grids ('all', the default,
+    or 'training': loss.physics.collocation_materials); `seeds`: one seed
     (default 0): results under the density's name; several: under `<density>_seed<s>`, with
     `summary_over_seeds` (summarise_seeds)."""
     old = torch.get_num_threads()
@@ -265,6 +267,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         over = {'runtime': {'threads': 1}}
         if stage3_max_iter is not None:
             over['schedule'] = {'stage3': {'max_iter': int(stage3_max_iter)}}
+        if collocation_materials is not None:
+            over['loss'] = {'physics': {'collocation_materials': str(collocation_materials)}}
         cfg = training_config('quick' if quick else preset, overrides=over)
         ref_cfg = None
         if reference_preset is not None:
@@ -280,6 +284,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                'threads': 1, 'preset': cfg.get('preset'),
                'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
                'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
+               'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
+                                                                        'all'),
                'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
                'baseline_materials': list(names),
                'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
@@ -325,12 +331,16 @@ def main(argv=None) -> int:
     p.add_argument('--seeds', nargs='+', type=int, default=[SEED], metavar='S',
                    help='seeds (noise draw, split and initialisation of both models; default 0); '
                         'several: a summary over them')
+    p.add_argument('--collocation-materials', default=None, choices=['all', 'training'],
+                   help="our dense collocation's grids: every material's (all, the default) or "
+                        "the training materials' only")
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
     if args.reference_preset is not None:
         training_config(args.reference_preset)     # an unknown preset fails before any training
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
-                  args.stage3_max_iter, args.preset, args.reference_preset, tuple(args.seeds)),
+                  args.stage3_max_iter, args.preset, args.reference_preset, tuple(args.seeds),
+                  args.collocation_materials),
               sys.stdout, indent=1)
     print()
     return 0

@@ -4,7 +4,7 @@ from typing import Dict, Optional
 import numpy as np
 import torch
 
-from contact_estimator.data.protocol import Dataset
+from contact_estimator.data.protocol import Dataset, Samples
 from contact_estimator.models.networks import ContactNet
 from contact_estimator.models.residuals import (
     RESIDUAL_NAMES,
@@ -14,6 +14,22 @@ from contact_estimator.models.residuals import (
 from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.training.batches import Rows, StencilPlan
 from contact_estimator.training.config import COLLOCATIONS
+
+
+COLLOCATION_MATERIALS = ('all', 'training')
+
+
+def dense_collocation(dataset: Dataset, materials: str = 'all') -> Samples:
+    """The dense collocation rows: every stamp of every material of the dataset (`all`, the
+    default: the held-out materials' grids too, their labels unused), or of the materials with
+    training rows only (`training`: loss.physics.collocation_materials)."""
+    if materials not in COLLOCATION_MATERIALS:
+        raise ValueError(f'loss.physics.collocation_materials must be one of '
+                         f'{COLLOCATION_MATERIALS}, got {materials!r}')
+    coll = dataset.collocation
+    if materials == 'all':
+        return coll
+    return coll.subset(np.isin(coll.material_index, np.unique(dataset.train.material_index)))
 
 
 class Problem:
@@ -52,15 +68,16 @@ class Problem:
         # initial output amplitude (data scaler): max |y / prior| per channel over the training targets
         self.amp0 = torch.clamp((self.train.y[:, :2] * prior[:, None]).abs().max(dim=0).values,
                                 min=1e-6)
+        phys = cfg.get('loss', {}).get('physics', {})
         if collocation == 'paper':
             self.coll = self.train
             self.coll_is_train = True
         elif collocation == 'dense':
-            self.coll = Rows(dataset.collocation, self.device)
+            self.coll = Rows(dense_collocation(dataset, phys.get('collocation_materials', 'all')),
+                             self.device)
             self.coll_is_train = False
         else:
             raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
-        phys = cfg.get('loss', {}).get('physics', {})
         self.dt = float(phys.get('dt', 0.01))
         self.mass = float(dataset.mass)      # the data's own mass (ContactData.mass)
 
