@@ -72,11 +72,11 @@ loss:
     # 10 -> every seed fit, 33 %. The non-fit was stage 1's plateau, not the weight
     # (schedule.stage1.lr; docs/bench/bench_fit_schedule.json)
     # residuals are made dimensionless per row: R1, R3 / (model's v scale), R2 / (k * model's delta scale)
-    # collocation_materials (optional, default all): the dense collocation's grids, `all` every
-    # material's (the held-out materials' too, labels unused: what the committed study ran) or
-    # `training` the materials with training rows only (30 % fewer rows; on sparse data our PINN
-    # then beats the single-material baseline on every training material: README, bench
-    # single_material). Not written out here so that the study's config hash stays its run's.
+    # the dense collocation's grids: `all` every material's (the held-out materials' too, labels
+    # unused: what the committed study ran), or `training` the materials with training rows only
+    # (30 % fewer rows; README, bench single_material). At `all` it is left out of the study's
+    # config hash (study.cells.HASH_NEUTRAL_TRAINING), so the committed runs stay current.
+    collocation_materials: all
     adaptive:
       beta: 0.95
       eps: 1.0e-8

@@ -63,3 +63,14 @@ def test_summary_over_seeds_takes_medians_and_counts_the_seeds():
     assert (m1['ours_median'], m1['baseline_median'], m1['le_on_seeds']) == (0.35, 0.40, '2/3')
     assert m1['ratio_of_medians'] == 0.875
     assert summ['le_baseline_median'] == '1/1' and summ['seeds'] == [0, 1, 2]
+
+
+def test_collocation_materials_applies_to_ours_not_the_reference():
+    """--collocation-materials training: ours collocates the training materials' grids only (a
+    different objective from the reference's, which keeps its own config's grids: all)."""
+    out = sm.run(quick=True, densities=('sparse',), collocations=('dense',),
+                 reference_preset='quick', collocation_materials='training')
+    assert out['ours_collocation_materials'] == 'training'
+    ours, ref = out['sparse']['ours_pinn_dense'], out['sparse']['ours_pinn_dense_reference']
+    assert set(ours['f_n_mae']) == set(ref['f_n_mae'])
+    assert ours['f_n_mae'] != ref['f_n_mae']

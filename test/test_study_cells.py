@@ -21,6 +21,31 @@ def test_config_hash_ignores_the_grid_but_not_training():
     assert config_hash(study.hash_basis(cfg, tcfg2, dcfg, mats)) != h0
 
 
+def test_a_key_added_at_its_neutral_value_leaves_the_hash_as_it_was():
+    """loss.physics.collocation_materials came after the committed runs: at `all` (what they
+    ran) the hash is the one without the key; at `training` it is another; the config passed in
+    is not modified."""
+    import copy
+    cfg = study.load_study_config()
+    mats, dcfg = load_materials(), load_config('dataset')
+    tcfg = study.resolve_training_config(cfg['training'])
+    assert tcfg['loss']['physics']['collocation_materials'] == 'all'
+    without = copy.deepcopy(tcfg)
+    del without['loss']['physics']['collocation_materials']
+    h = config_hash(study.hash_basis(cfg, tcfg, dcfg, mats))
+    assert h == config_hash(study.hash_basis(cfg, without, dcfg, mats))
+    assert tcfg['loss']['physics']['collocation_materials'] == 'all'
+    other = copy.deepcopy(tcfg)
+    other['loss']['physics']['collocation_materials'] = 'training'
+    assert config_hash(study.hash_basis(cfg, other, dcfg, mats)) != h
+    # the committed default run's hash (docs/results/converged) is the default config's
+    import json
+    from pathlib import Path
+    committed = json.loads((Path(__file__).resolve().parents[1] / 'docs' / 'results' /
+                            'converged' / 'results.json').read_text())
+    assert committed['config_hash'] == study.study_hash(cfg)[0]
+
+
 def test_cells_run_seed_by_seed_with_the_ude_first_and_unique_ids():
     cfg = study.load_study_config()
     cells = study.expand_cells(cfg)

@@ -1,4 +1,5 @@
 """The study grid: the study config, its hash, and the cells (one trained model each)."""
+import copy
 import math
 import platform
 import subprocess
@@ -167,10 +168,26 @@ def recorded_cell_code_hash(info: dict) -> Optional[str]:
     return code_hash_at(commit, CELL_CODE[cell_code_kind(info.get('cell') or {})])
 
 
+# training-config keys added after committed runs, at the value that reproduces those runs: left
+# out of the hash at that value, so that adding them does not make the committed results stale
+HASH_NEUTRAL_TRAINING = {('loss', 'physics', 'collocation_materials'): 'all'}
+
+
+def _without_neutral(training_cfg: dict) -> dict:
+    out = copy.deepcopy(training_cfg)
+    for path, neutral in HASH_NEUTRAL_TRAINING.items():
+        parent = out
+        for key in path[:-1]:
+            parent = parent.get(key) if isinstance(parent, dict) else None
+        if isinstance(parent, dict) and parent.get(path[-1], neutral) == neutral:
+            parent.pop(path[-1], None)
+    return out
+
+
 def hash_basis(cfg: dict, training_cfg: dict, dataset_cfg: dict, materials) -> dict:
     vers = versions()
     classical = {k: v for k, v in classical_settings(cfg).items() if k != 'methods'}
-    return {'training': training_cfg, 'dataset': dataset_cfg,
+    return {'training': _without_neutral(training_cfg), 'dataset': dataset_cfg,
             **({'classical': classical} if classical_settings(cfg)['methods'] else {}),
             'materials': [m.to_dict() for m in materials],
             'evaluation': cfg['evaluation'], 'ude': {k: v for k, v in (cfg.get('ude') or {}).items()
