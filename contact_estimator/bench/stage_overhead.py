@@ -121,29 +121,22 @@ def _stages(hist: dict, row_us: float) -> dict:
         ev = int(st.get('net_evaluations') or 0)
         sec = float(st.get('seconds') or 0.0)
         floor = ev * row_us * 1e-6
-        obj_s = float(st.get('objective_s') or 0.0)
-        opt_s = st.get('optimizer_s')
-        val_s = float(st.get('validation_s') or 0.0)
+        # the split of the stage's seconds (training.stages): the objective (loss terms +
+        # backward) against the floor of its rows, and each part as a share of the stage
+        parts = {'objective': float(st.get('objective_s') or 0.0)}
+        if st.get('optimizer_s') is not None:     # the Adam stages: optimiser and validation
+            parts['optimizer'] = float(st['optimizer_s'])
+            parts['validation'] = float(st.get('validation_s') or 0.0)
+        # the rest; in L-BFGS its direction, line search and the loss around each round
+        parts['rest'] = max(sec - sum(parts.values()), 0.0)
         row = {'seconds_wall': _sig(sec), 'net_evaluations': ev, 'floor_s': _sig(floor),
                'ratio_vs_floor': round(sec / floor, 2) if floor else None,
-               # the split of the stage's seconds (training.stages): the objective (loss terms +
-               # backward) against the floor of its rows, and each other part as a share
-               'objective_s': _sig(obj_s),
-               'objective_vs_floor': round(obj_s / floor, 2) if floor else None}
-        if opt_s is not None:            # the Adam stages: the optimiser step timed apart
-            row['optimizer_s'] = _sig(float(opt_s))
-            row['validation_s'] = _sig(val_s)
-            rest = sec - obj_s - float(opt_s) - val_s
-        else:                            # L-BFGS: direction, line search and its own evaluations
-            rest = sec - obj_s
-        row['rest_s'] = _sig(max(rest, 0.0))
+               'objective_vs_floor': round(parts['objective'] / floor, 2) if floor else None,
+               **{f'{k}_s': _sig(v) for k, v in parts.items()}}
         if st.get('n_iter'):
             row['n_iter'], row['func_evals'] = int(st['n_iter']), int(st.get('func_evals') or 0)
-            row['rest_ms_per_iteration'] = _sig(max(rest, 0.0) / int(st['n_iter']) * 1e3)
-        row['share'] = {k: round(v / sec, 3) if sec else None for k, v in (
-            ('objective', obj_s), ('optimizer', float(opt_s) if opt_s is not None else None),
-            ('validation', val_s if opt_s is not None else None), ('rest', max(rest, 0.0)))
-            if v is not None}
+            row['rest_ms_per_iteration'] = _sig(parts['rest'] / int(st['n_iter']) * 1e3)
+        row['share'] = {k: round(v / sec, 3) if sec else None for k, v in parts.items()}
         out[name] = row
     return out
 

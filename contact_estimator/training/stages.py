@@ -196,16 +196,18 @@ def _lbfgs_stop_reason(diverged, grad_max, tol_grad, n_iter, max_iter, func_eval
     return reason + (f' after {restarts} restart(s)' if restarts > 0 else '')
 
 
-def _lbfgs_closure(obj: Objective, flags, evals: dict, bar, holder: dict):
-    """The L-BFGS closure of the objective (flags: physics, penalty) for the optimiser in
-    holder['opt']: counts the evaluations in `evals` and adds the seconds spent in it (loss terms +
-    backward) to evals['objective_s']."""
+def _lbfgs_closure(obj: Objective, params, flags, evals: dict, bar):
+    """The L-BFGS closure of the objective (flags: physics, penalty) over `params` (the
+    optimiser's: their gradients are cleared as its zero_grad(set_to_none=True) would): counts the
+    evaluations in `evals` and adds the seconds spent in it (loss terms + backward) to
+    evals['objective_s']."""
     physics, penalty = flags
 
     def closure():
         t_in = time.perf_counter()
         try:
-            holder['opt'].zero_grad(set_to_none=True)
+            for p in params:
+                p.grad = None
             loss = obj.terms(physics, penalty)['total']
             if not torch.isfinite(loss):
                 evals['nonfinite'] = True
@@ -245,8 +247,7 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     backup = copy.deepcopy(net.state_dict())
     bar = progress_bar(max_eval, 'stage3 L-BFGS', progress)
     evals = {'n': 0, 'last': math.nan, 'nonfinite': False, 'objective_s': 0.0}
-    holder = {'opt': None}
-    closure = _lbfgs_closure(obj, (physics, penalty), evals, bar, holder)
+    closure = _lbfgs_closure(obj, params, (physics, penalty), evals, bar)
 
     t0 = time.perf_counter()
     with torch.no_grad():
@@ -258,7 +259,7 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         # a round stops on tolerance_change when a line search stalls at float32 resolution; a
         # restart (fresh curvature history) goes on while iterations are left (`restarts`)
         for _ in range(restarts + 1):
-            opt = holder['opt'] = optimiser(max_iter - n_iter, max_eval - func_evals)
+            opt = optimiser(max_iter - n_iter, max_eval - func_evals)
             start = rounds[-1]['loss'] if rounds else before
             opt.step(closure)
             state = opt.state[opt._params[0]]
