@@ -135,6 +135,11 @@ schedule:
     history_size: 50
     lr: 1.0
     line_search: strong_wolfe
+    # how the curvature history is applied: two_loop (torch.optim.LBFGS, what the committed runs
+    # used) or compact (contact_estimator.training.lbfgs: the same iteration with H.g in matrix
+    # form, two reads of the history per iteration instead of the two-loop's 200 small passes;
+    # same direction to rounding, so a long run takes another trajectory)
+    direction: two_loop
     # a round that stops on tolerance_change (a line search stalled at float32 resolution) is
     # restarted with a fresh curvature history while max_iter is not spent, at most this often
     restarts: 0

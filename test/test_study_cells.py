@@ -1,10 +1,11 @@
 """The study grid: its config, config hash, cells and the code hash the workers must share."""
+import pytest
 import yaml
 
 from contact_estimator import study
 from contact_estimator.config import config_hash, load_config, load_yaml
 from contact_estimator.physics.materials import load_materials
-from contact_estimator.study.cells import code_hash, numeric_sources
+from contact_estimator.study.cells import HASH_NEUTRAL_TRAINING, code_hash, numeric_sources
 
 
 def test_config_hash_ignores_the_grid_but_not_training():
@@ -21,23 +22,32 @@ def test_config_hash_ignores_the_grid_but_not_training():
     assert config_hash(study.hash_basis(cfg, tcfg2, dcfg, mats)) != h0
 
 
-def test_a_key_added_at_its_neutral_value_leaves_the_hash_as_it_was():
-    """loss.physics.collocation_materials came after the committed runs: at `all` (what they
-    ran) the hash is the one without the key; at `training` it is another; the config passed in
-    is not modified."""
+@pytest.mark.parametrize('path,other', [(('loss', 'physics', 'collocation_materials'), 'training'),
+                                        (('schedule', 'stage3', 'direction'), 'compact')])
+def test_a_key_added_at_its_neutral_value_leaves_the_hash_as_it_was(path, other):
+    """Keys that came after the committed runs (loss.physics.collocation_materials,
+    schedule.stage3.direction): at the value those runs had (`all`, `two_loop`) the hash is the
+    one without the key; at another value it is another; the config passed in is not
+    modified."""
     import copy
     cfg = study.load_study_config()
     mats, dcfg = load_materials(), load_config('dataset')
     tcfg = study.resolve_training_config(cfg['training'])
-    assert tcfg['loss']['physics']['collocation_materials'] == 'all'
+
+    def at(c):
+        for key in path[:-1]:
+            c = c[key]
+        return c
+    neutral = HASH_NEUTRAL_TRAINING[path]
+    assert at(tcfg)[path[-1]] == neutral
     without = copy.deepcopy(tcfg)
-    del without['loss']['physics']['collocation_materials']
+    del at(without)[path[-1]]
     h = config_hash(study.hash_basis(cfg, tcfg, dcfg, mats))
     assert h == config_hash(study.hash_basis(cfg, without, dcfg, mats))
-    assert tcfg['loss']['physics']['collocation_materials'] == 'all'
-    other = copy.deepcopy(tcfg)
-    other['loss']['physics']['collocation_materials'] = 'training'
-    assert config_hash(study.hash_basis(cfg, other, dcfg, mats)) != h
+    assert at(tcfg)[path[-1]] == neutral
+    changed = copy.deepcopy(tcfg)
+    at(changed)[path[-1]] = other
+    assert config_hash(study.hash_basis(cfg, changed, dcfg, mats)) != h
     # the committed default run's hash (docs/results/converged) is the default config's
     import json
     from pathlib import Path

@@ -170,7 +170,8 @@ def recorded_cell_code_hash(info: dict) -> Optional[str]:
 
 # training-config keys added after committed runs, at the value that reproduces those runs: left
 # out of the hash at that value, so that adding them does not make the committed results stale
-HASH_NEUTRAL_TRAINING = {('loss', 'physics', 'collocation_materials'): 'all'}
+HASH_NEUTRAL_TRAINING = {('loss', 'physics', 'collocation_materials'): 'all',
+                         ('schedule', 'stage3', 'direction'): 'two_loop'}
 
 
 def _without_neutral(training_cfg: dict) -> dict:

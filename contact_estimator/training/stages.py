@@ -11,9 +11,13 @@ from torch import nn
 
 from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.training.batches import Batches
+from contact_estimator.training.lbfgs import CompactLBFGS
 from contact_estimator.training.objective import Objective
 
 log = logging.getLogger(__name__)
+
+# schedule.stage3.direction: how L-BFGS applies its curvature history
+LBFGS_DIRECTIONS = {'two_loop': torch.optim.LBFGS, 'compact': CompactLBFGS}
 
 
 @contextmanager
@@ -237,13 +241,17 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     tol_change = float(st.get('tolerance_change', 1e-9))
     max_eval = int(st.get('max_eval', int(max_iter * 1.25)))
     restarts = int(st.get('restarts', 0) or 0)
+    direction = st.get('direction', 'two_loop')
+    if direction not in LBFGS_DIRECTIONS:
+        raise ValueError(f'schedule.stage3.direction {direction!r}: expected one of '
+                         f'{sorted(LBFGS_DIRECTIONS)}')
 
     def optimiser(iters, evals_left):
-        return torch.optim.LBFGS(params, lr=float(st.get('lr', 1.0)), max_iter=iters,
-                                 max_eval=evals_left, tolerance_grad=tol_grad,
-                                 tolerance_change=tol_change,
-                                 history_size=int(st.get('history_size', 50)),
-                                 line_search_fn=st.get('line_search', 'strong_wolfe'))
+        return LBFGS_DIRECTIONS[direction](
+            params, lr=float(st.get('lr', 1.0)), max_iter=iters, max_eval=evals_left,
+            tolerance_grad=tol_grad, tolerance_change=tol_change,
+            history_size=int(st.get('history_size', 50)),
+            line_search_fn=st.get('line_search', 'strong_wolfe'))
     backup = copy.deepcopy(net.state_dict())
     bar = progress_bar(max_eval, 'stage3 L-BFGS', progress)
     evals = {'n': 0, 'last': math.nan, 'nonfinite': False, 'objective_s': 0.0}
