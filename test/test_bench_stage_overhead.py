@@ -36,7 +36,22 @@ def test_stage_ratios_are_each_stage_against_its_own_rows():
     assert d['params'] > 0 and d['history_size'] == 50
     assert d['history_mb'] == pytest.approx(2 * 50 * d['params'] * 4 / 1e6, abs=0.1)
     # the two-loop reads the history twice: more time than one product that reads it once
-    assert d['two_loop_ms'] > d['one_gemv_ms'] > 0
+    assert d['two_loop_ms'] > d['one_gemv_ms'] > 0 and d['compact_ms'] > 0
+    assert d['compact_vs_two_loop'] == pytest.approx(d['compact_ms'] / d['two_loop_ms'], rel=0.01)
+    # the cells ran with each schedule.stage3.direction; `cells` is the first (two_loop)
+    assert out['stage3_direction'] == 'two_loop'
+    assert set(out['cells_by_direction']) == {'two_loop', 'compact'}
+    assert out['cells_by_direction']['two_loop'] == out['cells']
+    # the floor with L-BFGS's least history traffic: two reads per iteration at one product's speed
+    st3 = cell['stages']['stage3']
+    assert st3['history_reads_floor_s'] == pytest.approx(
+        st3['n_iter'] * 2 * d['one_gemv_ms'] * 1e-3, rel=0.01)
+    assert st3['ratio_vs_floor_with_history'] < st3['ratio_vs_floor']
+    assert cell['cell_floor_with_history_s'] == pytest.approx(
+        cell['cell_floor_s'] + st3['history_reads_floor_s'], abs=0.02)
+    compact = out['cells_by_direction']['compact']['sparse']
+    assert compact['stages']['stage3']['n_iter'] > 0
+    assert compact['net_evaluations'] > 0 and compact['cell_wall_s'] > 0
     step = out['dense_full_batch_step']
     assert step['rows'] > cell['n_train'] and step['ms'] > 0
     assert step['ratio_vs_floor'] == pytest.approx(step['ms'] / step['floor_ms'], rel=0.02)
