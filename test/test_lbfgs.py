@@ -63,7 +63,7 @@ def _rosenbrock(x):
     return (100 * (x[1:] - x[:-1] ** 2) ** 2 + (1 - x[:-1]) ** 2).sum()
 
 
-def _run(cls, line_search, max_iter, history=4, **kw):
+def _run(cls, line_search, max_iter, history=4, steps=1, **kw):
     x = torch.linspace(-1.5, 1.2, 40, dtype=torch.float64).requires_grad_()
     opt = cls([x], lr=1.0, max_iter=max_iter, history_size=history,
               line_search_fn=line_search, **kw)
@@ -73,7 +73,8 @@ def _run(cls, line_search, max_iter, history=4, **kw):
         loss = _rosenbrock(x)
         loss.backward()
         return loss
-    opt.step(closure)
+    for _ in range(steps):      # a later step() goes on from the state (history included)
+        opt.step(closure)
     state = opt.state[x]
     return x.detach(), state['n_iter'], state['func_evals'], float(_rosenbrock(x.detach()))
 
@@ -87,6 +88,13 @@ def test_in_float64_it_follows_torch_lbfgs_iterate_for_iterate(line_search):
     assert ours[1:3] == theirs[1:3]
     assert torch.allclose(ours[0], theirs[0], rtol=1e-6, atol=1e-8)
     assert ours[3] < _rosenbrock(torch.linspace(-1.5, 1.2, 40, dtype=torch.float64))
+
+
+def test_a_second_step_goes_on_from_the_stored_state_as_torch_does():
+    ours = _run(CompactLBFGS, 'strong_wolfe', 15, steps=3)
+    theirs = _run(torch.optim.LBFGS, 'strong_wolfe', 15, steps=3)
+    assert ours[1] == theirs[1] == 45 and ours[2] == theirs[2]
+    assert torch.allclose(ours[0], theirs[0], rtol=1e-6, atol=1e-8)
 
 
 def test_stopping_rules_are_torch_lbfgs_ones():
