@@ -74,3 +74,15 @@ def test_collocation_materials_applies_to_ours_not_the_reference():
     ours, ref = out['sparse']['ours_pinn_dense'], out['sparse']['ours_pinn_dense_reference']
     assert set(ours['f_n_mae']) == set(ref['f_n_mae'])
     assert ours['f_n_mae'] != ref['f_n_mae']
+
+
+def test_stage3_direction_applies_to_ours():
+    """--stage3-direction compact: our L-BFGS runs CompactLBFGS (recorded), on the same data as
+    the default's, and reaches its own numbers; the baseline is untouched by it."""
+    kw = dict(quick=True, densities=('sparse',), collocations=('dense',))
+    out = sm.run(stage3_direction='compact', **kw)
+    assert out['ours_stage3_direction'] == 'compact'
+    ours = out['sparse']['ours_pinn_dense']
+    assert set(ours['f_n_mae']) >= {'material_2'}
+    assert all(0 < v < 50 for v in ours['f_n_mae'].values())
+    assert out['summary']['sparse_dense']['stage3']['n_iter'] > 0
