@@ -137,8 +137,10 @@ schedule:
     line_search: strong_wolfe
     # how the curvature history is applied: two_loop (torch.optim.LBFGS, what the committed runs
     # used) or compact (contact_estimator.training.lbfgs: the same iteration with H.g in matrix
-    # form, two reads of the history per iteration instead of the two-loop's 200 small passes;
-    # same direction to rounding, so a long run takes another trajectory)
+    # form, two reads of the history as two matrix-vector products instead of the two-loop's 200
+    # small passes; measured 0.73x the direction's time, 0.83-0.85x L-BFGS's own work per
+    # iteration: bench stage_overhead). Same direction to rounding, so a long run takes another
+    # trajectory.
     direction: two_loop
     # a round that stops on tolerance_change (a line search stalled at float32 resolution) is
     # restarted with a fresh curvature history while max_iter is not spent, at most this often
