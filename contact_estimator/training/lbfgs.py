@@ -3,8 +3,8 @@
 torch.optim.LBFGS applies the curvature history with the two-loop recursion: a dot and an axpy
 per stored pair, in both loops, each a separate pass over one n-vector. With the paper net
 (118 295 parameters) and `history_size: 50` the history is 47 MB, larger than this machine's
-32 MB L3, so those 200 small passes run at memory speed (5.7 ms per iteration, measured in
-`bench stage_overhead`), more than the sparse cells' objective floor per iteration.
+32 MB L3, so those 200 small passes run at memory speed (5.0-5.7 ms per iteration, measured in
+`bench stage_overhead`), more than half the sparse cells' objective floor per iteration.
 
 `CompactLBFGS` keeps the same iteration, line search, stopping rules and state counters as
 torch's (it subclasses it and reuses its parameter helpers and strong-Wolfe search) and changes
@@ -19,7 +19,8 @@ H_diag). Per iteration that reads the history twice, as two matrix-vector produc
 (the new pair's inner products with the old pairs follow from it and the last iteration's, as
 differences) and the combination. The m x m algebra runs in float64. In exact arithmetic the
 direction is the two-loop's; in float32 it agrees to rounding (test_lbfgs), so a long run
-follows a different, equally valid trajectory.
+follows a different, equally valid trajectory. Measured in one bench run: 3.7 ms per direction
+against the two-loop's 5.0 ms, L-BFGS's own work per iteration 0.83-0.85x.
 """
 import torch
 from torch.optim.lbfgs import _strong_wolfe
