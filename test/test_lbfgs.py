@@ -6,7 +6,7 @@ import torch
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.training.config import training_config
 from contact_estimator.training.lbfgs import CompactLBFGS, CompactMemory
-from contact_estimator.training.trainer import train_model
+from contact_estimator.training.trainer import train_model, train_stage1
 
 
 def _two_loop(g, pairs, gamma):
@@ -112,7 +112,7 @@ def test_stopping_rules_are_torch_lbfgs_ones():
 
 def test_stage3_direction_selects_the_optimiser_and_refuses_an_unknown_one(small):
     """schedule.stage3.direction: compact trains stage 3 with CompactLBFGS (a lower loss than
-    before it, as two_loop); an unknown value is refused with the key named."""
+    before it, as two_loop); an unknown value is refused with the key named, before stage 1."""
     data, dcfg = small
     ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
 
@@ -127,3 +127,9 @@ def test_stage3_direction_selects_the_optimiser_and_refuses_an_unknown_one(small
         assert h['n_iter'] > 5 and h['loss_after'] < h['loss_before']
     with pytest.raises(ValueError, match='schedule.stage3.direction'):
         stage3('three_loop')
+    # refused before anything trains: here before the dataset is even read
+    bad = training_config('quick', overrides={'schedule': {'stage3': {'direction': 'x'}}})
+    with pytest.raises(ValueError, match="schedule.stage3.direction 'x'"):
+        train_model(None, 'pinn', bad, seed=0, progress=False)
+    with pytest.raises(ValueError, match="schedule.stage3.direction 'x'"):
+        train_stage1(None, bad, seed=0, progress=False)

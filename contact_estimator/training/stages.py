@@ -20,6 +20,16 @@ log = logging.getLogger(__name__)
 LBFGS_DIRECTIONS = {'two_loop': torch.optim.LBFGS, 'compact': CompactLBFGS}
 
 
+def lbfgs_class(st: dict):
+    """The L-BFGS optimiser of a stage-3 config (schedule.stage3.direction), or a ValueError that
+    names the key (train_model checks it before stage 1, not hours later at stage 3)."""
+    direction = st.get('direction', 'two_loop')
+    if direction not in LBFGS_DIRECTIONS:
+        raise ValueError(f'schedule.stage3.direction {direction!r}: expected one of '
+                         f'{sorted(LBFGS_DIRECTIONS)}')
+    return LBFGS_DIRECTIONS[direction]
+
+
 @contextmanager
 def torch_runtime(cfg: dict, seed: int):
     rt = cfg.get('runtime', {})
@@ -241,13 +251,10 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
     tol_change = float(st.get('tolerance_change', 1e-9))
     max_eval = int(st.get('max_eval', int(max_iter * 1.25)))
     restarts = int(st.get('restarts', 0) or 0)
-    direction = st.get('direction', 'two_loop')
-    if direction not in LBFGS_DIRECTIONS:
-        raise ValueError(f'schedule.stage3.direction {direction!r}: expected one of '
-                         f'{sorted(LBFGS_DIRECTIONS)}')
+    lbfgs = lbfgs_class(st)
 
     def optimiser(iters, evals_left):
-        return LBFGS_DIRECTIONS[direction](
+        return lbfgs(
             params, lr=float(st.get('lr', 1.0)), max_iter=iters, max_eval=evals_left,
             tolerance_grad=tol_grad, tolerance_change=tol_change,
             history_size=int(st.get('history_size', 50)),

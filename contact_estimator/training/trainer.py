@@ -56,6 +56,7 @@ from contact_estimator.training.config import (
 from contact_estimator.training.objective import Objective, Problem
 from contact_estimator.training.stages import (
     adam_stage,
+    lbfgs_class,
     lbfgs_stage,
     torch_runtime,
     ude_g_stage,
@@ -139,6 +140,7 @@ def train_stage1(dataset: Dataset, train_cfg=None, seed: int = 0, progress: bool
     """Stage 1 (data only) of `train_model`, once for every method and collocation of this
     (dataset, config, seed): pass the result as `train_model(..., stage1=result)`."""
     cfg = resolve_config(train_cfg)
+    lbfgs_class(cfg['schedule'].get('stage3') or {})     # the config's stage 3 is checked too
     dev = resolve_device(device)
     with torch_runtime(cfg, seed):
         return _run_stage1(dataset, cfg, seed, progress, dev)
@@ -172,6 +174,7 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
     if collocation not in COLLOCATIONS:
         raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
     cfg = resolve_config(train_cfg)
+    lbfgs_class(cfg['schedule'].get('stage3') or {})     # a bad direction fails before stage 1
     dev = resolve_device(device)
     t_start = time.perf_counter()
     with torch_runtime(cfg, seed):
