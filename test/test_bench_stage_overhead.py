@@ -50,7 +50,13 @@ def test_stage_ratios_are_each_stage_against_its_own_rows():
     assert cell['cell_floor_with_history_s'] == pytest.approx(
         cell['cell_floor_s'] + st3['history_reads_floor_s'], abs=0.02)
     compact = out['cells_by_direction']['compact']['sparse']
-    assert compact['stages']['stage3']['n_iter'] > 0
+    c3 = compact['stages']['stage3']
+    assert c3['n_iter'] > 0
+    # the compact direction is timed inside the run, a part of L-BFGS's own work
+    assert 'direction_s' not in st3 and 0 < c3['direction_s'] < c3['seconds_wall']
+    assert 0 < c3['direction_ms_per_iteration'] < c3['own_ms_per_iteration']
+    assert c3['own_ms_per_iteration'] == pytest.approx(
+        (c3['seconds_wall'] - c3['objective_s']) / c3['n_iter'] * 1e3, rel=0.01)
     assert compact['net_evaluations'] > 0 and compact['cell_wall_s'] > 0
     step = out['dense_full_batch_step']
     assert step['rows'] > cell['n_train'] and step['ms'] > 0

@@ -125,6 +125,11 @@ def test_stage3_direction_selects_the_optimiser_and_refuses_an_unknown_one(small
     for direction in ('compact', 'two_loop'):
         h = stage3(direction)
         assert h['n_iter'] > 5 and h['loss_after'] < h['loss_before']
+        # CompactLBFGS times its directions (a part of the stage outside the objective)
+        if direction == 'compact':
+            assert 0 < h['direction_s'] < h['seconds'] - h['objective_s']
+        else:
+            assert 'direction_s' not in h
     with pytest.raises(ValueError, match='schedule.stage3.direction'):
         stage3('three_loop')
     # refused before anything trains: here before the dataset is even read

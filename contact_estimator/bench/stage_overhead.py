@@ -142,6 +142,8 @@ def _stages(hist: dict, row_us: float) -> dict:
         if st.get('optimizer_s') is not None:     # the Adam stages: optimiser and validation
             parts['optimizer'] = float(st['optimizer_s'])
             parts['validation'] = float(st.get('validation_s') or 0.0)
+        if st.get('direction_s') is not None:     # L-BFGS with the compact direction times it
+            parts['direction'] = float(st['direction_s'])
         # the rest; in L-BFGS its direction, line search and the loss around each round
         parts['rest'] = max(sec - sum(parts.values()), 0.0)
         row = {'seconds_wall': _sig(sec), 'net_evaluations': ev, 'floor_s': _sig(floor),
@@ -151,6 +153,11 @@ def _stages(hist: dict, row_us: float) -> dict:
         if st.get('n_iter'):
             row['n_iter'], row['func_evals'] = int(st['n_iter']), int(st.get('func_evals') or 0)
             row['rest_ms_per_iteration'] = _sig(parts['rest'] / int(st['n_iter']) * 1e3)
+            # L-BFGS's own work, whatever of it is timed apart: the stage less its objective
+            row['own_ms_per_iteration'] = _sig((sec - parts['objective']) / int(st['n_iter']) * 1e3)
+            if 'direction' in parts:
+                row['direction_ms_per_iteration'] = _sig(parts['direction'] / int(st['n_iter'])
+                                                         * 1e3)
         row['share'] = {k: round(v / sec, 3) if sec else None for k, v in parts.items()}
         out[name] = row
     return out
@@ -230,7 +237,8 @@ def run(quick: bool = False, preset: str = 'converged', directions=('two_loop', 
                 'floor is the net rows of the stage times the bare row time; objective_s: loss '
                 'terms + backward (the L-BFGS closure), optimizer_s: clip + AdamW step, '
                 'validation_s: validation loss + early stopping each epoch, rest_s: the rest '
-                '(L-BFGS: its direction, line search and the loss before/after each round); '
+                '(L-BFGS: its direction, line search and the loss before/after each round; '
+                'direction_s: the compact direction, timed inside the run, out of the rest); '
                 'cells_by_direction: the cells once per schedule.stage3.direction, in this run; '
                 '*_with_history: the floor plus two reads of the curvature history per L-BFGS '
                 'iteration at the speed of one matrix-vector product over it',

@@ -23,6 +23,8 @@ follows a different, equally valid trajectory. Measured: 3.7 ms per direction ag
 two-loop's 5.0 ms in a tight loop (bench stage_overhead; 5.7-6.6 ms inside a run, where the
 objective evicts the history from the L3), L-BFGS's own work per iteration 0.83-0.91x.
 """
+import time
+
 import torch
 from torch.optim.lbfgs import _strong_wolfe
 
@@ -111,7 +113,8 @@ class CompactMemory:
 
 class CompactLBFGS(torch.optim.LBFGS):
     """torch.optim.LBFGS (same arguments, iteration, strong-Wolfe search, stopping rules and
-    `n_iter` / `func_evals` state) with the inverse-Hessian product in compact form."""
+    `n_iter` / `func_evals` state) with the inverse-Hessian product in compact form; the state's
+    `direction_s` adds up the seconds spent forming the directions."""
 
     def _search(self, closure, loss, flat_grad, t, d, gtd, evals_left, last):
         """The step along d as torch's: strong Wolfe, or a fixed step re-evaluated unless it is
@@ -145,6 +148,7 @@ class CompactLBFGS(torch.optim.LBFGS):
         state = self.state[self._params[0]]
         state.setdefault('func_evals', 0)
         state.setdefault('n_iter', 0)
+        state.setdefault('direction_s', 0.0)     # seconds spent on the directions (benchmarks)
         orig_loss = closure()
         loss = float(orig_loss)
         current_evals = 1
@@ -159,11 +163,13 @@ class CompactLBFGS(torch.optim.LBFGS):
         while n_iter < max_iter:
             n_iter += 1
             state['n_iter'] += 1
+            t_dir = time.perf_counter()
             if state['n_iter'] == 1:
                 mem = CompactMemory(flat_grad.numel(), group['history_size'], flat_grad)
                 d = flat_grad.neg()
             else:
                 d = mem.next_direction(flat_grad, prev_flat_grad, d, t)
+            state['direction_s'] += time.perf_counter() - t_dir
             if prev_flat_grad is None:
                 prev_flat_grad = flat_grad.clone(memory_format=torch.contiguous_format)
             else:

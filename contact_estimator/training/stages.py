@@ -269,6 +269,7 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         before = float(obj.terms(physics, penalty)['total'])
     evals0 = obj.n_evals
     n_iter = func_evals = 0
+    direction_s = None
     rounds = []
     try:
         # a round stops on tolerance_change when a line search stalls at float32 resolution; a
@@ -279,6 +280,8 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
             opt.step(closure)
             state = opt.state[opt._params[0]]
             it, fe = int(state.get('n_iter', 0)), int(state.get('func_evals', 0))
+            if 'direction_s' in state:      # CompactLBFGS times its directions
+                direction_s = (direction_s or 0.0) + float(state['direction_s'])
             n_iter, func_evals = n_iter + it, func_evals + fe
             with torch.no_grad():     # at the accepted step (the last evaluation may be a trial)
                 loss = float(obj.terms(physics, penalty)['total'])
@@ -302,6 +305,8 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
                 nonfinite_evals=evals['nonfinite'], seconds=time.perf_counter() - t0,
                 objective_s=evals['objective_s'],
                 net_evaluations=obj.n_evals - evals0, rounds=rounds)
+    if direction_s is not None:
+        hist['direction_s'] = direction_s
     log.info('L-BFGS stopped: %s (%d iterations, %d evaluations, loss %.4g -> %.4g)',
              reason, n_iter, func_evals, before, after_terms['total'])
     return hist
