@@ -138,7 +138,7 @@ schedule:
     # how the curvature history is applied: two_loop (torch.optim.LBFGS, what the committed runs
     # used) or compact (contact_estimator.training.lbfgs: the same iteration with H.g in matrix
     # form, two reads of the history as two matrix-vector products instead of the two-loop's 200
-    # small passes; measured 0.73-0.75x the direction's time, 0.80-0.95x L-BFGS's own work per
+    # small passes; measured 0.8-0.9x the direction's time, 0.80-0.95x L-BFGS's own work per
     # iteration: bench stage_overhead). Same direction to rounding, so a long run takes another
     # trajectory.
     direction: two_loop

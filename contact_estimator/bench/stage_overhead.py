@@ -79,7 +79,10 @@ def lbfgs_direction(n_params: int, history: int, reps: int) -> dict:
     memory bandwidth, which the floor of net rows does not count."""
     gen = torch.Generator().manual_seed(0)
     dirs = [torch.randn(n_params, generator=gen) for _ in range(history)]
+    # each step s signed so that s.y > 0: a pair L-BFGS stores (random pairs fail it half the
+    # time, and a rejected pair would time the compact form without its ring update)
     stps = [torch.randn(n_params, generator=gen) for _ in range(history)]
+    stps = [s if float(d.dot(s)) > 0 else -s for d, s in zip(dirs, stps)]
     ro = [1.0 / d.dot(s) for d, s in zip(dirs, stps)]
     g = torch.randn(n_params, generator=gen)
     stacked = torch.stack(dirs + stps)
@@ -87,6 +90,8 @@ def lbfgs_direction(n_params: int, history: int, reps: int) -> dict:
     g_prev, d = g - dirs[0], stps[0]          # y = dirs[0], s = stps[0]: a pair that is stored
     for y, s in zip(dirs, stps):
         mem.next_direction(g_prev + y, g_prev, s, 1.0)
+    if len(mem) != history:
+        raise RuntimeError(f'lbfgs_direction: {len(mem)} of {history} pairs stored')
 
     def two_loop():
         al = [None] * history

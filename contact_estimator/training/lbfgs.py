@@ -19,7 +19,7 @@ H_diag). Per iteration that reads the history twice, as two matrix-vector produc
 (the new pair's inner products with the old pairs follow from it and the last iteration's, as
 differences) and the combination. The m x m algebra runs in float64. In exact arithmetic the
 direction is the two-loop's; in float32 it agrees to rounding (test_lbfgs), so a long run
-follows a different, equally valid trajectory. Measured (bench stage_overhead): 0.73-0.75x the
+follows a different, equally valid trajectory. Measured (bench stage_overhead): 0.8-0.9x the
 two-loop's time per direction in a tight loop, more inside a run (the objective evicts the
 history from the L3 between directions), L-BFGS's own work per iteration 0.80-0.95x.
 """
