@@ -86,3 +86,17 @@ def test_stage3_direction_applies_to_ours():
     assert set(ours['f_n_mae']) >= {'material_2'}
     assert all(0 < v < 50 for v in ours['f_n_mae'].values())
     assert out['summary']['sparse_dense']['stage3']['n_iter'] > 0
+
+
+def test_stage3_history_size_applies_to_ours_not_the_reference():
+    """--stage3-history-size: ours keeps that many curvature pairs (recorded) and so takes
+    another L-BFGS trajectory than the reference, which keeps its own config's (50): on the same
+    data, seed and preset the two differ; a size below 1 is refused before any training."""
+    with pytest.raises(ValueError, match='stage3_history_size must be >= 1'):
+        sm.run(quick=True, stage3_history_size=0)
+    out = sm.run(quick=True, densities=('sparse',), collocations=('dense',),
+                 reference_preset='quick', stage3_history_size=2)
+    assert out['ours_stage3_history_size'] == 2
+    ours, ref = out['sparse']['ours_pinn_dense'], out['sparse']['ours_pinn_dense_reference']
+    assert set(ours['f_n_mae']) == set(ref['f_n_mae'])
+    assert ours['f_n_mae'] != ref['f_n_mae']

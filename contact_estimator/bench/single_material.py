@@ -250,7 +250,7 @@ def summarise_seeds(out: dict, densities, seeds) -> dict:
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
         reference_preset=None, seeds=(SEED,), collocation_materials=None,
-        stage3_direction=None) -> dict:
+        stage3_direction=None, stage3_history_size=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
     iterations (default: the training config's); `preset`: our training preset (default: the
@@ -258,7 +258,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
     with that preset beside each run (e.g. 'paper'), for the time ratio, with its own config's
     collocation grids; `collocation_materials`: our dense collocation's grids ('all', the default,
     or 'training': loss.physics.collocation_materials); `stage3_direction`: our L-BFGS's
-    schedule.stage3.direction (default: the config's, two_loop); `seeds`: one seed
+    schedule.stage3.direction (default: the config's, two_loop); `stage3_history_size`: our
+    L-BFGS's curvature pairs (schedule.stage3.history_size; default: the config's, 50); `seeds`: one seed
     (default 0): results under the density's name; several: under `<density>_seed<s>`, with
     `summary_over_seeds` (summarise_seeds)."""
     old = torch.get_num_threads()
@@ -271,6 +272,11 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
             over = deep_update(over, {'schedule': {'stage3': {'max_iter': int(stage3_max_iter)}}})
         if stage3_direction is not None:
             over = deep_update(over, {'schedule': {'stage3': {'direction': str(stage3_direction)}}})
+        if stage3_history_size is not None:
+            if int(stage3_history_size) < 1:
+                raise ValueError(f'stage3_history_size must be >= 1, got {stage3_history_size}')
+            over = deep_update(over, {'schedule': {'stage3': {
+                'history_size': int(stage3_history_size)}}})
         if collocation_materials is not None:
             over['loss'] = {'physics': {'collocation_materials': str(collocation_materials)}}
         cfg = training_config('quick' if quick else preset, overrides=over)
@@ -289,6 +295,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
                'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
                'ours_stage3_direction': cfg['schedule']['stage3'].get('direction', 'two_loop'),
+               'ours_stage3_history_size': int(cfg['schedule']['stage3'].get('history_size', 50)),
                'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
                                                                         'all'),
                'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
@@ -342,13 +349,16 @@ def main(argv=None) -> int:
     p.add_argument('--stage3-direction', default=None, choices=['two_loop', 'compact'],
                    help="our L-BFGS's direction form (schedule.stage3.direction; default: the "
                         "config's, two_loop)")
+    p.add_argument('--stage3-history-size', type=int, default=None, metavar='M',
+                   help="our L-BFGS's curvature pairs (schedule.stage3.history_size; default: "
+                        "the config's, 50)")
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
     if args.reference_preset is not None:
         training_config(args.reference_preset)     # an unknown preset fails before any training
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
                   args.stage3_max_iter, args.preset, args.reference_preset, tuple(args.seeds),
-                  args.collocation_materials, args.stage3_direction),
+                  args.collocation_materials, args.stage3_direction, args.stage3_history_size),
               sys.stdout, indent=1)
     print()
     return 0
