@@ -3,7 +3,8 @@
 # float32 resolution) restarted with a fresh history, at most 10 times.
 # Measured (bench single_material, seed 0, 1 thread, docs/bench/bench_single_material.json): on
 # dense data our one all-materials PINN is then no worse than a single-material DeepXDE-style
-# PINN on every training material; ~1.6x the paper configuration's training time (dense data).
+# PINN on every training material, at 2.37x the paper configuration's training time (dense data,
+# the paper preset trained in the same process; an earlier cross-run comparison gave ~1.6x).
 # The study's preset (config/study.yaml: training.preset converged; its committed run is
 # docs/results/converged). `contact-estimator train` without --preset runs the paper configuration
 # (1000 iterations, no restart).
