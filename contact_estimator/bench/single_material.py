@@ -259,9 +259,9 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
     collocation grids; `collocation_materials`: our dense collocation's grids ('all', the default,
     or 'training': loss.physics.collocation_materials); `stage3_direction`: our L-BFGS's
     schedule.stage3.direction (default: the config's, two_loop); `stage3_history_size`: our
-    L-BFGS's curvature pairs (schedule.stage3.history_size; default: the config's, 50); `seeds`: one seed
-    (default 0): results under the density's name; several: under `<density>_seed<s>`, with
-    `summary_over_seeds` (summarise_seeds)."""
+    L-BFGS's curvature pairs (schedule.stage3.history_size; default: the config's, 50);
+    `seeds`: one seed (default 0): results under the density's name; several: under
+    `<density>_seed<s>`, with `summary_over_seeds` (summarise_seeds)."""
     old = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
