@@ -267,16 +267,14 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
     try:
         dcfg = load_config('dataset')
         mats = load_materials()
+        if stage3_history_size is not None and int(stage3_history_size) < 1:
+            raise ValueError(f'stage3_history_size must be >= 1, got {stage3_history_size}')
         over = {'runtime': {'threads': 1}}
-        if stage3_max_iter is not None:
-            over = deep_update(over, {'schedule': {'stage3': {'max_iter': int(stage3_max_iter)}}})
-        if stage3_direction is not None:
-            over = deep_update(over, {'schedule': {'stage3': {'direction': str(stage3_direction)}}})
-        if stage3_history_size is not None:
-            if int(stage3_history_size) < 1:
-                raise ValueError(f'stage3_history_size must be >= 1, got {stage3_history_size}')
-            over = deep_update(over, {'schedule': {'stage3': {
-                'history_size': int(stage3_history_size)}}})
+        stage3 = {key: cast(value) for key, cast, value in (
+            ('max_iter', int, stage3_max_iter), ('direction', str, stage3_direction),
+            ('history_size', int, stage3_history_size)) if value is not None}
+        if stage3:
+            over['schedule'] = {'stage3': stage3}
         if collocation_materials is not None:
             over['loss'] = {'physics': {'collocation_materials': str(collocation_materials)}}
         cfg = training_config('quick' if quick else preset, overrides=over)
