@@ -6,6 +6,7 @@ import torch
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.training.config import training_config
 from contact_estimator.training.lbfgs import CompactLBFGS, CompactMemory
+from contact_estimator.training.stages import lbfgs_class
 from contact_estimator.training.trainer import train_model, train_stage1
 
 
@@ -138,3 +139,17 @@ def test_stage3_direction_selects_the_optimiser_and_refuses_an_unknown_one(small
         train_model(None, 'pinn', bad, seed=0, progress=False)
     with pytest.raises(ValueError, match="schedule.stage3.direction 'x'"):
         train_stage1(None, bad, seed=0, progress=False)
+
+
+@pytest.mark.parametrize('key, value', [('history_size', 0), ('history_size', -3),
+                                        ('history_size', 2.5), ('restarts', -1),
+                                        ('restarts', True)])
+def test_stage3_history_size_and_restarts_are_checked_before_stage1(key, value):
+    """A curvature history below one pair (torch's LBFGS would fail at its first step, hours in)
+    or negative restarts are refused with the key named, before any data is read."""
+    bad = training_config('quick', overrides={'schedule': {'stage3': {key: value}}})
+    with pytest.raises(ValueError, match=f'schedule.stage3.{key} {value!r}: expected an integer'):
+        train_model(None, 'pinn', bad, seed=0, progress=False)
+    with pytest.raises(ValueError, match=f'schedule.stage3.{key}'):
+        train_stage1(None, bad, seed=0, progress=False)
+    assert lbfgs_class({key: 1}) is torch.optim.LBFGS

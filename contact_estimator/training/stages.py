@@ -22,11 +22,18 @@ LBFGS_DIRECTIONS = {'two_loop': torch.optim.LBFGS, 'compact': CompactLBFGS}
 
 def lbfgs_class(st: dict):
     """The L-BFGS optimiser of a stage-3 config (schedule.stage3.direction), or a ValueError that
-    names the key (train_model checks it before stage 1, not hours later at stage 3)."""
+    names the key (train_model checks it before stage 1, not hours later at stage 3): the
+    direction, history_size (>= 1 curvature pair) and restarts (>= 0)."""
     direction = st.get('direction', 'two_loop')
     if direction not in LBFGS_DIRECTIONS:
         raise ValueError(f'schedule.stage3.direction {direction!r}: expected one of '
                          f'{sorted(LBFGS_DIRECTIONS)}')
+    for key, default, least in (('history_size', 50, 1), ('restarts', 0, 0)):
+        value = st.get(key, default)
+        if value is None and key == 'restarts':
+            continue
+        if isinstance(value, bool) or not isinstance(value, int) or value < least:
+            raise ValueError(f'schedule.stage3.{key} {value!r}: expected an integer >= {least}')
     return LBFGS_DIRECTIONS[direction]
 
 
