@@ -92,7 +92,7 @@ def test_stage3_history_size_applies_to_ours_not_the_reference():
     """--stage3-history-size: ours keeps that many curvature pairs (recorded) and so takes
     another L-BFGS trajectory than the reference, which keeps its own config's (50): on the same
     data, seed and preset the two differ; a size below 1 is refused before any training."""
-    with pytest.raises(ValueError, match='stage3_history_size must be >= 1'):
+    with pytest.raises(ValueError, match='schedule.stage3.history_size 0: expected an integer'):
         sm.run(quick=True, stage3_history_size=0)
     out = sm.run(quick=True, densities=('sparse',), collocations=('dense',),
                  reference_preset='quick', stage3_history_size=2)
@@ -100,3 +100,16 @@ def test_stage3_history_size_applies_to_ours_not_the_reference():
     ours, ref = out['sparse']['ours_pinn_dense'], out['sparse']['ours_pinn_dense_reference']
     assert set(ours['f_n_mae']) == set(ref['f_n_mae'])
     assert ours['f_n_mae'] != ref['f_n_mae']
+
+
+def test_stage3_tolerance_change_applies_to_ours():
+    """--stage3-tolerance-change: recorded, and a tolerance of 1 (every step a stall) ends our
+    L-BFGS's first round at its first iteration, where the config's 1e-9 runs to max_iter."""
+    kw = dict(quick=True, densities=('sparse',), collocations=('dense',))
+    out = sm.run(stage3_tolerance_change=1.0, **kw)
+    assert out['ours_stage3_tolerance_change'] == 1.0
+    stage3 = out['summary']['sparse_dense']['stage3']
+    assert stage3['n_iter'] <= 2 and 'below tolerance_change 1' in stage3['stop_reason']
+    default = sm.run(**kw)
+    assert default['ours_stage3_tolerance_change'] == 1e-9
+    assert default['summary']['sparse_dense']['stage3']['n_iter'] > stage3['n_iter']

@@ -39,6 +39,7 @@ from contact_estimator.models.networks import FourierTime, mlp, parse_omegas
 from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.physics.materials import load_materials
 from contact_estimator.training.config import training_config
+from contact_estimator.training.stages import lbfgs_class
 from contact_estimator.training.trainer import train_model
 
 ADAM_LR = 1e-3
@@ -250,7 +251,7 @@ def summarise_seeds(out: dict, densities, seeds) -> dict:
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
         reference_preset=None, seeds=(SEED,), collocation_materials=None,
-        stage3_direction=None, stage3_history_size=None) -> dict:
+        stage3_direction=None, stage3_history_size=None, stage3_tolerance_change=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
     iterations (default: the training config's); `preset`: our training preset (default: the
@@ -260,6 +261,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
     or 'training': loss.physics.collocation_materials); `stage3_direction`: our L-BFGS's
     schedule.stage3.direction (default: the config's, two_loop); `stage3_history_size`: our
     L-BFGS's curvature pairs (schedule.stage3.history_size; default: the config's, 50);
+    `stage3_tolerance_change`: our L-BFGS's schedule.stage3.tolerance_change (the stall that
+    ends a round; default: the config's, 1e-9);
     `seeds`: one seed (default 0): results under the density's name; several: under
     `<density>_seed<s>`, with `summary_over_seeds` (summarise_seeds)."""
     old = torch.get_num_threads()
@@ -267,17 +270,17 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
     try:
         dcfg = load_config('dataset')
         mats = load_materials()
-        if stage3_history_size is not None and int(stage3_history_size) < 1:
-            raise ValueError(f'stage3_history_size must be >= 1, got {stage3_history_size}')
         over = {'runtime': {'threads': 1}}
         stage3 = {key: cast(value) for key, cast, value in (
             ('max_iter', int, stage3_max_iter), ('direction', str, stage3_direction),
-            ('history_size', int, stage3_history_size)) if value is not None}
+            ('history_size', int, stage3_history_size),
+            ('tolerance_change', float, stage3_tolerance_change)) if value is not None}
         if stage3:
             over['schedule'] = {'stage3': stage3}
         if collocation_materials is not None:
             over['loss'] = {'physics': {'collocation_materials': str(collocation_materials)}}
         cfg = training_config('quick' if quick else preset, overrides=over)
+        lbfgs_class(cfg['schedule']['stage3'])      # a bad stage 3 fails before any training
         ref_cfg = None
         if reference_preset is not None:
             ref_cfg = training_config(reference_preset, overrides={'runtime': {'threads': 1}})
@@ -294,6 +297,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
                'ours_stage3_direction': cfg['schedule']['stage3'].get('direction', 'two_loop'),
                'ours_stage3_history_size': int(cfg['schedule']['stage3'].get('history_size', 50)),
+               'ours_stage3_tolerance_change': float(cfg['schedule']['stage3']['tolerance_change']),
                'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
                                                                         'all'),
                'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
@@ -350,13 +354,17 @@ def main(argv=None) -> int:
     p.add_argument('--stage3-history-size', type=int, default=None, metavar='M',
                    help="our L-BFGS's curvature pairs (schedule.stage3.history_size; default: "
                         "the config's, 50)")
+    p.add_argument('--stage3-tolerance-change', type=float, default=None, metavar='X',
+                   help="our L-BFGS's stall tolerance that ends a round (schedule.stage3."
+                        "tolerance_change; default: the config's, 1e-9)")
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
     if args.reference_preset is not None:
         training_config(args.reference_preset)     # an unknown preset fails before any training
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
                   args.stage3_max_iter, args.preset, args.reference_preset, tuple(args.seeds),
-                  args.collocation_materials, args.stage3_direction, args.stage3_history_size),
+                  args.collocation_materials, args.stage3_direction, args.stage3_history_size,
+                  args.stage3_tolerance_change),
               sys.stdout, indent=1)
     print()
     return 0
