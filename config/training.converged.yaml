@@ -5,7 +5,7 @@
 # dense data our one all-materials PINN is then no worse than a single-material DeepXDE-style
 # PINN on every training material, at 2.37x the paper configuration's training time (dense data,
 # the paper preset trained in the same process; an earlier cross-run comparison gave ~1.6x).
-# On seeds 1 and 2 it is 5 and 4 of 7 training materials (material_2 1.22x and 1.61x).
+# On seeds 1-4 it is 5, 4, 5 and 1 of 7 training materials (22 of 35 over seeds 0-4).
 # The study's preset (config/study.yaml: training.preset converged; its committed run is
 # docs/results/converged). `contact-estimator train` without --preset runs the paper configuration
 # (1000 iterations, no restart).
