@@ -28,10 +28,9 @@ def lbfgs_class(st: dict):
     if direction not in LBFGS_DIRECTIONS:
         raise ValueError(f'schedule.stage3.direction {direction!r}: expected one of '
                          f'{sorted(LBFGS_DIRECTIONS)}')
-    for key, default, least in (('history_size', 50, 1), ('restarts', 0, 0)):
-        value = st.get(key, default)
-        if value is None and key == 'restarts':
-            continue
+    restarts = st.get('restarts')                   # null: none, as stage 3 reads it
+    for key, value, least in (('history_size', st.get('history_size', 50), 1),
+                              ('restarts', 0 if restarts is None else restarts, 0)):
         if isinstance(value, bool) or not isinstance(value, int) or value < least:
             raise ValueError(f'schedule.stage3.{key} {value!r}: expected an integer >= {least}')
     return LBFGS_DIRECTIONS[direction]
