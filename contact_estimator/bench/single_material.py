@@ -39,7 +39,7 @@ from contact_estimator.models.networks import FourierTime, mlp, parse_omegas
 from contact_estimator.physics.lugre import lugre_residuals
 from contact_estimator.physics.materials import load_materials
 from contact_estimator.training.config import training_config
-from contact_estimator.training.stages import lbfgs_class
+from contact_estimator.training.stages import HISTORY_SIZE, lbfgs_class
 from contact_estimator.training.trainer import train_model
 
 ADAM_LR = 1e-3
@@ -296,7 +296,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
                'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
                'ours_stage3_direction': cfg['schedule']['stage3'].get('direction', 'two_loop'),
-               'ours_stage3_history_size': int(cfg['schedule']['stage3'].get('history_size', 50)),
+               'ours_stage3_history_size': int(cfg['schedule']['stage3'].get('history_size',
+                                                                             HISTORY_SIZE)),
                'ours_stage3_tolerance_change': float(cfg['schedule']['stage3']['tolerance_change']),
                'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
                                                                         'all'),

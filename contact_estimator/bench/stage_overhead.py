@@ -36,6 +36,7 @@ from contact_estimator.physics.materials import load_materials
 from contact_estimator.training.config import training_config
 from contact_estimator.training.lbfgs import CompactMemory
 from contact_estimator.training.objective import Objective, Problem
+from contact_estimator.training.stages import HISTORY_SIZE
 from contact_estimator.training.trainer import train_model
 
 STAGES = ('stage1', 'stage2', 'stage3')
@@ -207,8 +208,8 @@ def run(quick: bool = False, preset: str = 'converged', directions=('two_loop', 
                 rows_us.append(_bare_row_us(cfg))
         step = full_batch_step(data['dense'], cfg, 3 if quick else 20)
         n_params = sum(p.numel() for p in ContactNet(cfg['architecture']).parameters())
-        direction_ms = lbfgs_direction(
-            n_params, int(cfg['schedule']['stage3'].get('history_size', 50)), 5 if quick else 50)
+        history = int(cfg['schedule']['stage3'].get('history_size', HISTORY_SIZE))
+        direction_ms = lbfgs_direction(n_params, history, 5 if quick else 50)
         rows_us += [_bare_row_us(cfg) for _ in range(4 - len(trained))]
     finally:
         torch.set_num_threads(old)

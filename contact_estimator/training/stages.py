@@ -18,6 +18,8 @@ log = logging.getLogger(__name__)
 
 # schedule.stage3.direction: how L-BFGS applies its curvature history
 LBFGS_DIRECTIONS = {'two_loop': torch.optim.LBFGS, 'compact': CompactLBFGS}
+# schedule.stage3.history_size when the key is absent (config/training.yaml always sets it)
+HISTORY_SIZE = 50
 
 
 def lbfgs_class(st: dict):
@@ -29,7 +31,7 @@ def lbfgs_class(st: dict):
         raise ValueError(f'schedule.stage3.direction {direction!r}: expected one of '
                          f'{sorted(LBFGS_DIRECTIONS)}')
     restarts = st.get('restarts')                   # null: none, as stage 3 reads it
-    for key, value, least in (('history_size', st.get('history_size', 50), 1),
+    for key, value, least in (('history_size', st.get('history_size', HISTORY_SIZE), 1),
                               ('restarts', 0 if restarts is None else restarts, 0)):
         if isinstance(value, bool) or not isinstance(value, int) or value < least:
             raise ValueError(f'schedule.stage3.{key} {value!r}: expected an integer >= {least}')
@@ -263,7 +265,7 @@ def lbfgs_stage(obj: Objective, st: dict, physics: bool, penalty: bool, progress
         return lbfgs(
             params, lr=float(st.get('lr', 1.0)), max_iter=iters, max_eval=evals_left,
             tolerance_grad=tol_grad, tolerance_change=tol_change,
-            history_size=int(st.get('history_size', 50)),
+            history_size=int(st.get('history_size', HISTORY_SIZE)),
             line_search_fn=st.get('line_search', 'strong_wolfe'))
     backup = copy.deepcopy(net.state_dict())
     bar = progress_bar(max_eval, 'stage3 L-BFGS', progress)
