@@ -125,6 +125,12 @@ schedule:
     # val nMSE 0.0302 -> 0.0329, test nMAE(v) 0.046 -> 0.049. `random` is the alternative.
     batching: blocks
     block_length: 8
+    # the collocation of this stage's physics batches: null = the model's own; `paper` with a
+    # dense-collocation model is a curriculum (Adam on the training stamps, stage 3's L-BFGS on
+    # every stamp; trainer.stage2_collocation). Measured, dense data, seed 1 (README, bench
+    # single_material): cheaper than dense in both stages, and material_2 reached the
+    # single-material baseline sooner than with the paper collocation throughout
+    collocation: null
   stage3:                  # L-BFGS on the stage-2 objective (residual weights frozen)
     # 1000, not the paper's 300: after the better stage 1 the data-only model is near its noise
     # floor while the PINN keeps improving with second-order steps (the dense-data gain of the

@@ -75,3 +75,38 @@ def test_resolve_device():
             resolve_device('cuda')
     else:
         assert resolve_device('cuda').type == 'cuda'
+
+
+def test_stage2_collocation_curriculum(small):
+    """schedule.stage2.collocation `paper` with a dense-collocation model: stage 2 is the paper
+    collocation's stage 2 (the same batches and losses, bit for bit), stage 3 runs on the dense
+    collocation (its L-BFGS starts from the dense objective at those weights, not the paper one);
+    null is the model's own collocation; another value is refused before stage 1."""
+    data, dcfg = small
+    ds = build_dataset(data, 'sparse', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+
+    def run(collocation, stage2_collocation):
+        cfg = training_config('quick', overrides={'schedule': {
+            'stage1': {'epochs': 3}, 'stage2': {'epochs': 3, 'collocation': stage2_collocation},
+            'stage3': {'max_iter': 4}}})
+        return train_model(ds, 'pinn', cfg, seed=0, collocation=collocation,
+                           progress=False).history
+
+    paper, dense, curriculum = run('paper', None), run('dense', None), run('dense', 'paper')
+    assert paper['stage2']['collocation'] == 'paper' and dense['stage2']['collocation'] == 'dense'
+    assert curriculum['stage2']['collocation'] == 'paper'
+    assert curriculum['stage2']['loss'] == paper['stage2']['loss']
+    assert curriculum['stage2']['loss'] != dense['stage2']['loss']
+    assert curriculum['n_collocation'] == dense['n_collocation'] > paper['n_collocation']
+    # stage 3 evaluates the dense objective at the stage-2 weights of the paper run
+    assert curriculum['stage3']['loss_before'] != pytest.approx(paper['stage3']['loss_before'],
+                                                                rel=1e-4)
+    # the net points per objective evaluation (the L-BFGS closures + the loss before and after):
+    # stage 2 the paper collocation's, stage 3 the dense collocation's
+    assert curriculum['stage2']['net_evaluations'] == paper['stage2']['net_evaluations']
+
+    def per_eval(h):
+        return h['stage3']['net_evaluations'] / (h['stage3']['func_evals'] + 2)
+    assert per_eval(curriculum) == per_eval(dense) > 3 * per_eval(paper)
+    with pytest.raises(ValueError, match='schedule.stage2.collocation'):
+        run('dense', 'everywhere')

@@ -171,7 +171,8 @@ def recorded_cell_code_hash(info: dict) -> Optional[str]:
 # training-config keys added after committed runs, at the value that reproduces those runs: left
 # out of the hash at that value, so that adding them does not make the committed results stale
 HASH_NEUTRAL_TRAINING = {('loss', 'physics', 'collocation_materials'): 'all',
-                         ('schedule', 'stage3', 'direction'): 'two_loop'}
+                         ('schedule', 'stage3', 'direction'): 'two_loop',
+                         ('schedule', 'stage2', 'collocation'): None}
 
 
 def _without_neutral(training_cfg: dict) -> dict:

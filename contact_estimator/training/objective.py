@@ -107,6 +107,12 @@ class Objective:
         self.weights = AdaptiveResidualWeights(beta=float(ad.get('beta', 0.95)),
                                                eps=float(ad.get('eps', 1e-8)), bounds=bounds)
 
+    def set_problem(self, prob: Problem):
+        """Continue on another problem of the same dataset (another collocation: the stage-2
+        curriculum, trainer.stage2_collocation); the residual weights are kept."""
+        if prob is not self.p:
+            self.p, self._full_plan = prob, None
+
     def plan(self, tr: Rows, c: Rows, full: bool) -> Optional[StencilPlan]:
         """The stencil plan of a physics batch (cached for the full batch); None: no dedup."""
         if not self.dedup:

@@ -11,7 +11,8 @@ construction: networks.cone_project), 'ude' (R2 with g_theta(v, e) in place of c
 g-only stage on R2). Schedule (config/training.yaml `schedule`):
   stage 1  data only, AdamW, element-wise grad clipping, early stopping on val loss (best restored);
            the data scaler (output amplitudes) is trained here and frozen afterwards;
-  stage 2  physics terms added (data-only models: the same stage without them);
+  stage 2  physics terms added (data-only models: the same stage without them), on the model's
+           collocation or on schedule.stage2.collocation (stage2_collocation: a curriculum);
   stage 3  L-BFGS (strong-Wolfe) on the stage-2 objective with the residual weights frozen;
   ude_g    UDE only: state net, embedding and scaling net frozen, only g_theta trained on R2.
 Adam stages run full batch, or in mini-batches of schedule.stage{1,2}.batch_size (at least
@@ -175,6 +176,7 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
         raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
     cfg = resolve_config(train_cfg)
     lbfgs_class(cfg['schedule'].get('stage3') or {})     # a bad direction fails before stage 1
+    coll2 = stage2_collocation(cfg, collocation)
     dev = resolve_device(device)
     t_start = time.perf_counter()
     with torch_runtime(cfg, seed):
@@ -184,7 +186,8 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
         else:
             stage1 = _run_stage1(dataset, cfg, seed, progress, dev)
         prob = Problem(dataset, method, cfg, collocation, dev)
-        net, obj, history = _continue(stage1, prob, method, cfg, seed, progress, dev)
+        probs = (prob if coll2 == collocation else Problem(dataset, method, cfg, coll2, dev), prob)
+        net, obj, history = _continue(stage1, probs, method, cfg, seed, progress, dev)
         history.update(collocation=collocation, stage1_shared=shared, device=str(dev))
     _finish_history(history, shared, t_start)
     scalers = {'loss_scale': prob.loss_scale.cpu().tolist(), 'mass': prob.mass}
@@ -200,9 +203,25 @@ def train_model(dataset: Dataset, method: str, train_cfg=None, seed: int = 0,
     return model
 
 
-def _continue(stage1: Stage1Result, prob: Problem, method: str, cfg: dict, seed: int,
+def stage2_collocation(cfg: dict, collocation: str) -> str:
+    """The collocation of stage 2's physics batches: schedule.stage2.collocation, or the model's
+    own (null). Stage 3 (and ude_g) always run on the model's collocation, so `paper` here with a
+    dense-collocation model is a curriculum: the Adam stage on the training stamps, L-BFGS on
+    every stamp. A ValueError names the key before stage 1."""
+    coll2 = (cfg.get('schedule', {}).get('stage2') or {}).get('collocation')
+    if coll2 is None:
+        return collocation
+    if coll2 not in COLLOCATIONS:
+        raise ValueError(f'schedule.stage2.collocation {coll2!r}: expected null or one of '
+                         f'{list(COLLOCATIONS)}')
+    return coll2
+
+
+def _continue(stage1: Stage1Result, probs, method: str, cfg: dict, seed: int,
               progress: bool, dev: torch.device):
-    """Stages 2, 3 (and ude_g) from a stage-1 result; the net comes back on the CPU."""
+    """Stages 2, 3 (and ude_g) from a stage-1 result; probs = (stage 2's problem, the model's
+    problem: stage 3 and ude_g); the net comes back on the CPU."""
+    prob2, prob = probs
     sched = cfg.get('schedule', {})
     log_every = max(1, int(cfg.get('log_every', 10)))
     net = ContactNet(cfg['architecture'])
@@ -214,7 +233,7 @@ def _continue(stage1: Stage1Result, prob: Problem, method: str, cfg: dict, seed:
     net.hard_cone = hard and cone_training(cfg) == 'through'
     net.log_amp.requires_grad_(False)                # data scaler frozen after stage 1
     net.to(dev).train()
-    obj = Objective(net, prob, method, cfg)
+    obj = Objective(net, prob2, method, cfg)
     physics = method in PHYSICS_METHODS
     penalty = method == 'pinn_penalty'
     history = {'method': method, 'seed': int(seed), 'n_train': len(prob.train),
@@ -223,6 +242,9 @@ def _continue(stage1: Stage1Result, prob: Problem, method: str, cfg: dict, seed:
     history['stage2'] = adam_stage(obj, sched.get('stage2', {}), 'stage2 physics' if physics
                                    else 'stage2 data', physics, penalty, progress, log_every,
                                    early_stopping=False, seed=seed + 1)
+    if physics:
+        history['stage2']['collocation'] = 'paper' if prob2.coll_is_train else 'dense'
+    obj.set_problem(prob)
     history['stage3'] = lbfgs_stage(obj, sched.get('stage3', {}), physics, penalty, progress)
     if method == 'ude':
         history['ude_g'] = ude_g_stage(obj, sched.get('ude_g', {}), progress, log_every)
