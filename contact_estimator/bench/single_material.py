@@ -251,7 +251,8 @@ def summarise_seeds(out: dict, densities, seeds) -> dict:
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
         reference_preset=None, seeds=(SEED,), collocation_materials=None,
-        stage3_direction=None, stage3_history_size=None, stage3_tolerance_change=None) -> dict:
+        stage3_direction=None, stage3_history_size=None, stage3_tolerance_change=None,
+        overrides=None) -> dict:
     """`materials`: the baseline's materials (default: every training material; ours is always
     trained on all and reported on every training material); `stage3_max_iter`: our L-BFGS
     iterations (default: the training config's); `preset`: our training preset (default: the
@@ -262,7 +263,9 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
     schedule.stage3.direction (default: the config's, two_loop); `stage3_history_size`: our
     L-BFGS's curvature pairs (schedule.stage3.history_size; default: the config's, 50);
     `stage3_tolerance_change`: our L-BFGS's schedule.stage3.tolerance_change (the stall that
-    ends a round; default: the config's, 1e-9);
+    ends a round; default: the config's, 1e-9); `overrides`: any other keys of our training
+    config as a nested dict (parse_overrides; an unknown key fails before any training), applied
+    after the flags above and recorded as `ours_overrides`;
     `seeds`: one seed (default 0): results under the density's name; several: under
     `<density>_seed<s>`, with `summary_over_seeds` (summarise_seeds)."""
     old = torch.get_num_threads()
@@ -279,6 +282,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
             over['schedule'] = {'stage3': stage3}
         if collocation_materials is not None:
             over['loss'] = {'physics': {'collocation_materials': str(collocation_materials)}}
+        if overrides:
+            over = deep_update(over, overrides)
         cfg = training_config('quick' if quick else preset, overrides=over)
         lbfgs_class(cfg['schedule']['stage3'])      # a bad stage 3 fails before any training
         ref_cfg = None
@@ -301,6 +306,8 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
                'ours_stage3_tolerance_change': float(cfg['schedule']['stage3']['tolerance_change']),
                'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
                                                                         'all'),
+               'ours_stage2_collocation': cfg['schedule']['stage2'].get('collocation'),
+               'ours_overrides': overrides or {},
                'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
                'baseline_materials': list(names),
                'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
@@ -323,6 +330,31 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         return out
     finally:
         torch.set_num_threads(old)
+
+
+def parse_overrides(items) -> dict:
+    """`KEY.PATH=VALUE` strings (e.g. schedule.stage2.lr=5e-4) as one nested dict; VALUE read as
+    YAML (null, true, lists), a number where it reads as one (5e-4 too), else a string."""
+    import yaml
+    out = {}
+    for item in items or ():
+        key, sep, text = str(item).partition('=')
+        path = [part for part in key.strip().split('.') if part]
+        if not sep or not path:
+            raise ValueError(f'override {item!r}: expected KEY.PATH=VALUE')
+        value = yaml.safe_load(text)
+        if isinstance(value, str):
+            try:
+                value = float(value)
+            except ValueError:
+                pass
+        node = out
+        for part in path[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise ValueError(f'override {item!r}: {part} is set to a value above')
+        node[path[-1]] = value
+    return out
 
 
 def main(argv=None) -> int:
@@ -358,14 +390,18 @@ def main(argv=None) -> int:
     p.add_argument('--stage3-tolerance-change', type=float, default=None, metavar='X',
                    help="our L-BFGS's stall tolerance that ends a round (schedule.stage3."
                         "tolerance_change; default: the config's, 1e-9)")
+    p.add_argument('--override', action='append', default=[], metavar='KEY=VALUE',
+                   help="any key of our training config, e.g. schedule.stage2.collocation=paper "
+                        "(repeatable; recorded as ours_overrides)")
     p.add_argument('--quick', action='store_true', help='a smoke run (short schedules)')
     args = p.parse_args(argv)
+    overrides = parse_overrides(args.override)
     if args.reference_preset is not None:
         training_config(args.reference_preset)     # an unknown preset fails before any training
     json.dump(run(args.quick, args.materials, tuple(args.density), tuple(args.collocations),
                   args.stage3_max_iter, args.preset, args.reference_preset, tuple(args.seeds),
                   args.collocation_materials, args.stage3_direction, args.stage3_history_size,
-                  args.stage3_tolerance_change),
+                  args.stage3_tolerance_change, overrides),
               sys.stdout, indent=1)
     print()
     return 0
