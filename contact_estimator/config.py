@@ -168,3 +168,27 @@ def files_sha256(paths: Iterable) -> tuple:
 def file_sha256(path) -> str:
     """sha256 of one file's bytes."""
     return files_sha256([path])[0]
+
+
+def parse_overrides(items) -> dict:
+    """`KEY.PATH=VALUE` strings (e.g. schedule.stage2.lr=5e-4) as one nested dict; VALUE read as
+    YAML (null, true, lists), a number where it reads as one (5e-4 too), else a string."""
+    out = {}
+    for item in items or ():
+        key, sep, text = str(item).partition('=')
+        path = [part for part in key.strip().split('.') if part]
+        if not sep or not path:
+            raise ValueError(f'override {item!r}: expected KEY.PATH=VALUE')
+        value = yaml.safe_load(text)
+        if isinstance(value, str):
+            try:
+                value = float(value)
+            except ValueError:
+                pass
+        node = out
+        for part in path[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise ValueError(f'override {item!r}: {part} is set to a value above')
+        node[path[-1]] = value
+    return out

@@ -115,21 +115,6 @@ def test_stage3_tolerance_change_applies_to_ours():
     assert default['summary']['sparse_dense']['stage3']['n_iter'] > stage3['n_iter']
 
 
-def test_parse_overrides_nests_keys_and_reads_values():
-    assert sm.parse_overrides(['schedule.stage2.lr=5e-4', 'schedule.stage2.collocation=paper',
-                               'schedule.stage2.epochs=400', 'schedule.stage3.restarts=null',
-                               'loss.physics.adaptive.bounds.r2=[0.1, 0.5]']) == {
-        'schedule': {'stage2': {'lr': 5e-4, 'collocation': 'paper', 'epochs': 400},
-                     'stage3': {'restarts': None}},
-        'loss': {'physics': {'adaptive': {'bounds': {'r2': [0.1, 0.5]}}}}}
-    assert sm.parse_overrides([]) == {}
-    for bad in ('schedule.stage2.lr', '=3', '.=1'):
-        with pytest.raises(ValueError, match='expected KEY.PATH=VALUE'):
-            sm.parse_overrides([bad])
-    with pytest.raises(ValueError, match='is set to a value above'):
-        sm.parse_overrides(['schedule.stage2=1', 'schedule.stage2.lr=2'])
-
-
 def test_overrides_apply_to_ours_not_the_reference():
     """--override schedule.stage2.collocation=paper: recorded; ours (dense collocation) runs its
     stage 2 on the training stamps, so its numbers differ from the reference's (quick preset

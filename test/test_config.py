@@ -103,3 +103,20 @@ def test_file_digests_match_hashlib(tmp_path):
     assert total == hashlib.sha256(a.read_bytes() + b.read_bytes()).hexdigest()
     assert files[1] == {'name': 'x_1.mcap', 'sha256': hashlib.sha256(b'defg').hexdigest(), 'size': 4}
     assert file_sha256(a) == hashlib.sha256(a.read_bytes()).hexdigest()
+
+
+def test_parse_overrides_nests_keys_and_reads_values():
+    """KEY.PATH=VALUE strings (bench single_material --override) as one nested overrides dict."""
+    from contact_estimator.config import parse_overrides
+    assert parse_overrides(['schedule.stage2.lr=5e-4', 'schedule.stage2.collocation=paper',
+                            'schedule.stage2.epochs=400', 'schedule.stage3.restarts=null',
+                            'loss.physics.adaptive.bounds.r2=[0.1, 0.5]']) == {
+        'schedule': {'stage2': {'lr': 5e-4, 'collocation': 'paper', 'epochs': 400},
+                     'stage3': {'restarts': None}},
+        'loss': {'physics': {'adaptive': {'bounds': {'r2': [0.1, 0.5]}}}}}
+    assert parse_overrides([]) == {}
+    for bad in ('schedule.stage2.lr', '=3', '.=1'):
+        with pytest.raises(ValueError, match='expected KEY.PATH=VALUE'):
+            parse_overrides([bad])
+    with pytest.raises(ValueError, match='is set to a value above'):
+        parse_overrides(['schedule.stage2=1', 'schedule.stage2.lr=2'])

@@ -32,7 +32,7 @@ import time
 import numpy as np
 import torch
 
-from contact_estimator.config import deep_update, load_config
+from contact_estimator.config import deep_update, load_config, parse_overrides
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.data.synthetic import synthetic_contact_data
 from contact_estimator.models.networks import FourierTime, mlp, parse_omegas
@@ -248,6 +248,29 @@ def summarise_seeds(out: dict, densities, seeds) -> dict:
     return summ
 
 
+def _record(cfg, ref_cfg, names, seeds, quick, overrides) -> dict:
+    """The settings of a run, recorded at the top of its JSON."""
+    return {'noise': NOISE, 'seed': seeds[0] if len(seeds) == 1 else list(seeds),
+            'threads': 1, 'preset': cfg.get('preset'),
+            'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
+            'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
+            'ours_stage3_direction': cfg['schedule']['stage3'].get('direction', 'two_loop'),
+            'ours_stage3_history_size': int(cfg['schedule']['stage3'].get('history_size',
+                                                                          HISTORY_SIZE)),
+            'ours_stage3_tolerance_change': float(cfg['schedule']['stage3']['tolerance_change']),
+            'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
+                                                                     'all'),
+            'ours_stage2_collocation': cfg['schedule']['stage2'].get('collocation'),
+            'ours_overrides': overrides or {},
+            'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
+            'baseline_materials': list(names),
+            'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
+                         'lbfgs_iters': 100 if quick else LBFGS_ITERS,
+                         'physics_weight': float(cfg['loss']['physics']['weight']),
+                         'residual_weights': list(RESIDUAL_WEIGHTS),
+                         'collocation': 'every grid stamp'}}
+
+
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         collocations=('paper', 'dense'), stage3_max_iter=None, preset=None,
         reference_preset=None, seeds=(SEED,), collocation_materials=None,
@@ -296,25 +319,7 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         names = materials or (['material_2'] if quick else
                               [m.name for m in mats if m.split == 'train'])
         seeds = tuple(int(x) for x in seeds)
-        out = {'noise': NOISE, 'seed': seeds[0] if len(seeds) == 1 else list(seeds),
-               'threads': 1, 'preset': cfg.get('preset'),
-               'ours_stage3_max_iter': int(cfg['schedule']['stage3']['max_iter']),
-               'ours_stage3_restarts': int(cfg['schedule']['stage3'].get('restarts', 0) or 0),
-               'ours_stage3_direction': cfg['schedule']['stage3'].get('direction', 'two_loop'),
-               'ours_stage3_history_size': int(cfg['schedule']['stage3'].get('history_size',
-                                                                             HISTORY_SIZE)),
-               'ours_stage3_tolerance_change': float(cfg['schedule']['stage3']['tolerance_change']),
-               'ours_collocation_materials': cfg['loss']['physics'].get('collocation_materials',
-                                                                        'all'),
-               'ours_stage2_collocation': cfg['schedule']['stage2'].get('collocation'),
-               'ours_overrides': overrides or {},
-               'reference_preset': None if ref_cfg is None else ref_cfg.get('preset'),
-               'baseline_materials': list(names),
-               'baseline': {'adam_lr': ADAM_LR, 'adam_steps': 1500 if quick else ADAM_STEPS,
-                            'lbfgs_iters': 100 if quick else LBFGS_ITERS,
-                            'physics_weight': float(cfg['loss']['physics']['weight']),
-                            'residual_weights': list(RESIDUAL_WEIGHTS),
-                            'collocation': 'every grid stamp'}}
+        out = _record(cfg, ref_cfg, names, seeds, quick, overrides)
         keys = []
         for seed in seeds:
             for density in densities:
@@ -330,31 +335,6 @@ def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
         return out
     finally:
         torch.set_num_threads(old)
-
-
-def parse_overrides(items) -> dict:
-    """`KEY.PATH=VALUE` strings (e.g. schedule.stage2.lr=5e-4) as one nested dict; VALUE read as
-    YAML (null, true, lists), a number where it reads as one (5e-4 too), else a string."""
-    import yaml
-    out = {}
-    for item in items or ():
-        key, sep, text = str(item).partition('=')
-        path = [part for part in key.strip().split('.') if part]
-        if not sep or not path:
-            raise ValueError(f'override {item!r}: expected KEY.PATH=VALUE')
-        value = yaml.safe_load(text)
-        if isinstance(value, str):
-            try:
-                value = float(value)
-            except ValueError:
-                pass
-        node = out
-        for part in path[:-1]:
-            node = node.setdefault(part, {})
-            if not isinstance(node, dict):
-                raise ValueError(f'override {item!r}: {part} is set to a value above')
-        node[path[-1]] = value
-    return out
 
 
 def main(argv=None) -> int:
