@@ -127,9 +127,10 @@ schedule:
     block_length: 8
     # the collocation of this stage's physics batches: null = the model's own; `paper` with a
     # dense-collocation model is a curriculum (Adam on the training stamps, stage 3's L-BFGS on
-    # every stamp; trainer.stage2_collocation). Measured, dense data, seed 1 (README, bench
-    # single_material): cheaper than dense in both stages, and material_2 reached the
-    # single-material baseline sooner than with the paper collocation throughout
+    # every stamp; trainer.stage2_collocation). Measured (dense data, the converged preset with
+    # 100 pairs and 2500 iterations, collocation over the training materials; README, bench
+    # single_material, stage2_paper_curriculum_2026_12_25): no worse than the single-material
+    # PINN on 30 of 42 material-seeds over seeds 0-5, at 1.13-1.95x the paper preset
     collocation: null
   stage3:                  # L-BFGS on the stage-2 objective (residual weights frozen)
     # 1000, not the paper's 300: after the better stage 1 the data-only model is near its noise
