@@ -171,14 +171,16 @@ def file_sha256(path) -> str:
 
 
 def parse_overrides(items) -> dict:
-    """`KEY.PATH=VALUE` strings (e.g. schedule.stage2.lr=5e-4) as one nested dict; VALUE read as
-    YAML (null, true, lists), a number where it reads as one (5e-4 too), else a string."""
+    """`KEY=VALUE` strings, KEY a dotted path (e.g. schedule.stage2.lr=5e-4), as one nested
+    overrides dict (`contact-estimator train --set`, `bench single_material --override`); VALUE
+    read as YAML (null, true, lists), a number where it reads as one (5e-4 too), else a string."""
     out = {}
     for item in items or ():
         key, sep, text = str(item).partition('=')
         path = [part for part in key.strip().split('.') if part]
         if not sep or not path:
-            raise ValueError(f'override {item!r}: expected KEY.PATH=VALUE')
+            raise ValueError(f'override {item!r}: expected KEY=VALUE, KEY a dotted path '
+                             f'(e.g. schedule.stage2.lr=5e-4)')
         value = yaml.safe_load(text)
         if isinstance(value, str):
             try:

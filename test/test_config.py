@@ -116,7 +116,7 @@ def test_parse_overrides_nests_keys_and_reads_values():
         'loss': {'physics': {'adaptive': {'bounds': {'r2': [0.1, 0.5]}}}}}
     assert parse_overrides([]) == {}
     for bad in ('schedule.stage2.lr', '=3', '.=1'):
-        with pytest.raises(ValueError, match='expected KEY.PATH=VALUE'):
+        with pytest.raises(ValueError, match='expected KEY=VALUE'):
             parse_overrides([bad])
     with pytest.raises(ValueError, match='is set to a value above'):
         parse_overrides(['schedule.stage2=1', 'schedule.stage2.lr=2'])

@@ -52,7 +52,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help='torch device to train on (default %(default)s; the model is saved for CPU)')
     p.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',
                    help='override a training config entry, e.g. schedule.stage1.epochs=50 '
-                        '(VALUE parsed as YAML; repeatable)')
+                        '(VALUE parsed as YAML, 5e-4 as a number; repeatable)')
     p.add_argument('--on-invalid', choices=('raise', 'drop'), default='raise',
                    help='NaN/Inf samples or non-monotonic stamps in the bag: fail (default) or '
                         'drop them (counted, logged and kept in the provenance)')
@@ -63,23 +63,6 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument('--no-progress', action='store_true', help='no progress bar')
     p.add_argument('--version', action='version', version=f'contact_estimator {__version__}')
     return p
-
-
-def parse_overrides(items) -> dict:
-    import yaml
-    out = {}
-    for item in items:
-        if '=' not in item:
-            raise ValueError(f'--set expects KEY=VALUE, got {item!r}')
-        key, value = item.split('=', 1)
-        parts = [k for k in key.strip().split('.') if k]
-        if not parts:
-            raise ValueError(f'--set: empty key in {item!r}')
-        node = out
-        for k in parts[:-1]:
-            node = node.setdefault(k, {})
-        node[parts[-1]] = yaml.safe_load(value)
-    return out
 
 
 def strip_ros_args(argv):
@@ -107,7 +90,7 @@ def main(argv=None) -> int:
 
 
 def _run(args) -> int:
-    from contact_estimator.config import load_config
+    from contact_estimator.config import load_config, parse_overrides
     from contact_estimator.data.contact_bag import partial_bag, read_contact_bag
     from contact_estimator.data.protocol import build_dataset
     from contact_estimator.data.synthetic import synthetic_contact_data
