@@ -119,10 +119,10 @@ def test_overrides_apply_to_ours_not_the_reference():
     """--override schedule.stage2.collocation=paper: recorded; ours (dense collocation) runs its
     stage 2 on the training stamps, so its numbers differ from the reference's (quick preset
     without it); an unknown key is refused before any training."""
-    from contact_estimator.config import ConfigKeyError
+    from contact_estimator.config import ConfigKeyError, parse_overrides
     with pytest.raises(ConfigKeyError, match='no_such_key'):
         sm.run(quick=True, overrides={'schedule': {'stage2': {'no_such_key': 1}}})
-    over = sm.parse_overrides(['schedule.stage2.collocation=paper'])
+    over = parse_overrides(['schedule.stage2.collocation=paper'])
     out = sm.run(quick=True, densities=('sparse',), collocations=('dense',),
                  reference_preset='quick', overrides=over)
     assert out['ours_overrides'] == over and out['ours_stage2_collocation'] == 'paper'

@@ -106,7 +106,8 @@ def test_file_digests_match_hashlib(tmp_path):
 
 
 def test_parse_overrides_nests_keys_and_reads_values():
-    """KEY.PATH=VALUE strings (bench single_material --override) as one nested overrides dict."""
+    """KEY=VALUE strings (train --set, bench single_material --override) as one nested overrides
+    dict."""
     from contact_estimator.config import parse_overrides
     assert parse_overrides(['schedule.stage2.lr=5e-4', 'schedule.stage2.collocation=paper',
                             'schedule.stage2.epochs=400', 'schedule.stage3.restarts=null',
