@@ -77,6 +77,13 @@ loss:
     # (30 % fewer rows; README, bench single_material). At `all` it is left out of the study's
     # config hash (study.cells.HASH_NEUTRAL_TRAINING), so the committed runs stay current.
     collocation_materials: all
+    # the central-difference step at the contact's onset: the collocation rows with t < onset_until
+    # [s] take onset_dt instead of dt (0 = off: dt everywhere, the paper's scheme). At dt = 10 ms the
+    # onset's ringing (sqrt(k/m) up to 122 rad/s: omega dt ~ 1.2) is not resolved: on the ground
+    # truth itself the normalised R1 of the first 50 ms is 1e2-1e3x its RMS after 0.5 s, so the
+    # residuals pull the first stamps away from the truth (README, bench single_material)
+    onset_until: 0.0
+    onset_dt: 0.001
     adaptive:
       beta: 0.95
       eps: 1.0e-8

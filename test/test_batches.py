@@ -132,3 +132,56 @@ def test_dense_collocation_of_the_training_materials_only(small):
     with pytest.raises(ValueError, match='collocation_materials'):
         Problem(ds, 'pinn', deep_update(cfg, {'loss': {'physics': {
             'collocation_materials': 'held_out'}}}), 'dense')
+
+
+@pytest.mark.parametrize('collocation', ['paper', 'dense'])
+def test_onset_stencil_takes_its_step_before_onset_until(small, collocation):
+    """loss.physics.onset_until / onset_dt: the collocation rows before onset_until take the
+    onset step. Against an oracle written out here (the net at t -/+ h, R1 by hand), on the
+    deduplicated and the plain evaluation; at onset_until 0 every row takes dt."""
+    from contact_estimator.models.networks import ContactNet
+    from contact_estimator.training.objective import Objective, Problem
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    cfg = training_config('quick', overrides={'loss': {'physics': {'onset_until': 0.1,
+                                                                   'onset_dt': 0.002}}})
+    torch.manual_seed(0)
+    prob = Problem(ds, 'pinn', cfg, collocation)
+    net = ContactNet(cfg['architecture'])
+    dedup, plain = Objective(net, prob, 'pinn', cfg), Objective(net, prob, 'pinn', cfg)
+    plain.dedup = False
+    c = prob.coll
+    h = torch.where(c.t < 0.1, 0.002, 0.01)
+    assert 0 < int((h == 0.002).sum()) < len(c)
+    with torch.no_grad():
+        e, scale = net.material_terms(prob.desc)
+        cone = net.cone_factor(prob.desc)
+
+        def state(t):
+            return net.forward_rows(e[c.mi], scale[c.mi], t, cone[c.mi])
+        def r1_rows(h):
+            s_minus, s_0, s_plus = state(c.t - h), state(c.t), state(c.t + h)
+            return ((s_plus[:, 0] - s_minus[:, 0]) / (2 * h) - s_0[:, 1]) / scale[c.mi, 1]
+        oracle, coarse = r1_rows(h), r1_rows(torch.full_like(h, 0.01))
+        early = c.t < 0.1
+        # the untrained net is smooth: the steps differ clearly on the early rows only
+        assert float((oracle - coarse)[early].abs().max()) > 1e-3 * float(oracle.abs().max())
+        for obj in (dedup, plain):
+            np.testing.assert_allclose(float(obj.terms(True, False)['r1']),
+                                       float(oracle.pow(2).mean()), rtol=1e-4)
+            obj.p.onset_until = 0.0          # the paper's scheme: dt everywhere
+            assert obj.p.stencil(c) == 0.01
+            obj._full_plan = None
+            np.testing.assert_allclose(float(obj.terms(True, False)['r1']),
+                                       float(coarse.pow(2).mean()), rtol=1e-4)
+            obj.p.onset_until, obj._full_plan = 0.1, None
+
+
+def test_a_bad_onset_stencil_is_refused(small):
+    from contact_estimator.training.objective import Problem
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    for bad in ({'onset_dt': 0.0, 'onset_until': 0.1}, {'onset_until': -1.0}):
+        cfg = training_config('quick', overrides={'loss': {'physics': bad}})
+        with pytest.raises(ValueError, match='loss.physics'):
+            Problem(ds, 'pinn', cfg, 'paper')

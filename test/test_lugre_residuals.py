@@ -135,3 +135,43 @@ def test_residuals_vanish_on_exact_polynomial_motion():
     r1, _, _ = lugre_residuals(st(t - dt), st(t), st(t + dt), dt, k=1.0, c_n=1.0, v_s=1.0,
                                mass=1.0, f_ext=0.0)
     assert np.max(np.abs(r1)) < 1e-12
+
+
+def test_a_step_per_row_equals_the_scalar_step_row_by_row():
+    """dt as an (N,) array (the onset stencil: training.objective.Problem.stencil): each row's
+    residuals equal those of the scalar step it was given, numpy and torch alike."""
+    mats = [lookup(MATERIALS, 'material_5')]
+    m = mats[0]
+    t = np.linspace(0.3, 4.7, 12)
+    steps = np.where(np.arange(len(t)) % 3 == 0, 0.001, 0.01)
+    rows = {}
+    for h in (0.001, 0.01):
+        sm, s0, sp, f = _truth_at(mats, t, h)
+        rows[h] = (sm[0], s0[0], sp[0], f)
+    pick = [np.where((steps == 0.001)[:, None], rows[0.001][i], rows[0.01][i]) for i in range(3)]
+    f = rows[0.01][3]
+    per_row = lugre_residuals(*pick, steps, m.k, m.c_n, m.v_s, PHYS.mass, f)
+    per_row_t = lugre_residuals(*[torch.tensor(x) for x in pick], torch.tensor(steps), m.k, m.c_n,
+                                m.v_s, PHYS.mass, torch.tensor(f))
+    for h in (0.001, 0.01):
+        sel = steps == h
+        scalar = lugre_residuals(*rows[h][:3], h, m.k, m.c_n, m.v_s, PHYS.mass, f)
+        for a, b, c in zip(per_row, per_row_t, scalar):
+            np.testing.assert_array_equal(a[sel], c[sel])
+            np.testing.assert_array_equal(b.numpy()[sel], c[sel])
+
+
+def test_the_onset_is_unresolved_at_10_ms_and_resolved_at_1_ms():
+    """Why loss.physics.onset_until exists: in the first 50 ms of contact (the response to the
+    push's 150 N step, ringing at sqrt(k/m)) the ground truth's own R1 at the paper's 10 ms step
+    is orders of magnitude above its level later on; a 1 ms step brings it down by ~h^2."""
+    m = lookup(MATERIALS, 'material_5')
+    onset, later = np.array([0.01, 0.02, 0.03, 0.04, 0.05]), np.linspace(0.6, 4.6, 41)
+    rms = {}
+    for name, t in (('onset', onset), ('later', later)):
+        for h in (0.01, 0.001):
+            sm, s0, sp, f = _truth_at([m], t, h)
+            r1 = lugre_residuals(sm[0], s0[0], sp[0], h, m.k, m.c_n, m.v_s, PHYS.mass, f)[0]
+            rms[name, h] = float(np.sqrt(np.mean(r1 ** 2)))
+    assert rms['onset', 0.01] > 100 * rms['later', 0.01]
+    assert rms['onset', 0.01] > 50 * rms['onset', 0.001]

@@ -149,9 +149,11 @@ def lugre_residuals(state_minus, state, state_plus, dt, k, c_n, v_s, mass, f_ext
 
     with derivatives by central differences (truncation error dt^2/6 times the third derivative).
     The one implementation, for numpy arrays and torch tensors alike (pass one kind; parameters per
-    row or scalar). `damping` (N,) replaces the c_n v term of R2 when given (the UDE's
+    row or scalar; dt too). `damping` (N,) replaces the c_n v term of R2 when given (the UDE's
     g_theta(v, e); c_n is then unused).
     """
+    if getattr(dt, 'ndim', 0) == 1:          # a step per row
+        dt = dt[:, None]
     d = central_difference(state_minus, state_plus, dt)
     delta, v, z = state[:, 0], state[:, 1], state[:, 2]
     damp = c_n * v if damping is None else damping

@@ -172,7 +172,9 @@ def recorded_cell_code_hash(info: dict) -> Optional[str]:
 # out of the hash at that value, so that adding them does not make the committed results stale
 HASH_NEUTRAL_TRAINING = {('loss', 'physics', 'collocation_materials'): 'all',
                          ('schedule', 'stage3', 'direction'): 'two_loop',
-                         ('schedule', 'stage2', 'collocation'): None}
+                         ('schedule', 'stage2', 'collocation'): None,
+                         ('loss', 'physics', 'onset_until'): 0.0,
+                         ('loss', 'physics', 'onset_dt'): 0.001}
 
 
 def _without_neutral(training_cfg: dict) -> dict:

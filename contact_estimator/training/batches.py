@@ -64,12 +64,17 @@ class StencilPlan:
 
     @classmethod
     def build(cls, coll: 'Rows', train: Optional['Rows'], dt: float,
-              quantum: float = TIME_QUANTUM) -> Optional['StencilPlan']:
-        dtick = dt / quantum
+              quantum: float = TIME_QUANTUM, onset=None) -> Optional['StencilPlan']:
+        """onset: (mask of the collocation rows, their step) for rows whose step is not dt
+        (Problem.stencil: loss.physics.onset_until); None: dt for every row."""
+        steps = [dt] if onset is None else [dt, onset[1]]
+        dticks = [s / quantum for s in steps]
         if coll.tick is None or (train is not None and train.tick is None) \
-                or abs(dtick - round(dtick)) > 1e-6:
+                or any(abs(d - round(d)) > 1e-6 for d in dticks):
             return None
-        dtick = int(round(dtick))
+        dtick = int(round(dticks[0]))
+        if onset is not None:
+            dtick = torch.where(onset[0].to(coll.tick.device), int(round(dticks[1])), dtick)
         ticks = [coll.tick - dtick, coll.tick, coll.tick + dtick]
         mis = [coll.mi] * 3
         if train is not None:

@@ -79,7 +79,19 @@ class Problem:
         else:
             raise ValueError(f'collocation must be one of {COLLOCATIONS}, got {collocation!r}')
         self.dt = float(phys.get('dt', 0.01))
+        self.onset_until = float(phys.get('onset_until', 0.0))
+        self.onset_dt = float(phys.get('onset_dt', self.dt))
+        if self.dt <= 0 or self.onset_dt <= 0 or self.onset_until < 0:
+            raise ValueError(f'loss.physics: dt and onset_dt must be > 0 and onset_until >= 0, got '
+                             f'dt {self.dt}, onset_dt {self.onset_dt}, onset_until {self.onset_until}')
         self.mass = float(dataset.mass)      # the data's own mass (ContactData.mass)
+
+    def stencil(self, rows: Rows):
+        """The central-difference step of each collocation row: dt (a float) when
+        loss.physics.onset_until is 0, else a tensor with onset_dt at the rows before it."""
+        if self.onset_until <= 0:
+            return self.dt
+        return torch.where(rows.t < self.onset_until, self.onset_dt, self.dt)
 
 
 # ---------------------------------------------------------------------------------- losses
@@ -120,9 +132,16 @@ class Objective:
         if full:
             if self._full_plan is None:
                 self._full_plan = [StencilPlan.build(c, None if self.p.coll_is_train else tr,
-                                                      self.p.dt)]
+                                                      self.p.dt, onset=self._onset(c))]
             return self._full_plan[0]
-        return StencilPlan.build(c, None if self.p.coll_is_train else tr, self.p.dt)
+        return StencilPlan.build(c, None if self.p.coll_is_train else tr, self.p.dt,
+                                 onset=self._onset(c))
+
+    def _onset(self, c: Rows):
+        """(mask of the rows before onset_until, onset_dt) for StencilPlan.build; None: off."""
+        if self.p.onset_until <= 0:
+            return None
+        return c.t < self.p.onset_until, self.p.onset_dt
 
     def contrastive(self, e_all):
         e = e_all[self.p.train_mats]
@@ -166,7 +185,8 @@ class Objective:
             y_all = self.predict(mt, plan.mi, plan.t)[plan.index]
         else:
             mi_all = c.mi.repeat(3)
-            t_all = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
+            h = p.stencil(c)
+            t_all = torch.cat([c.t - h, c.t, c.t + h])
             if not p.coll_is_train:
                 mi_all, t_all = torch.cat([mi_all, tr.mi]), torch.cat([t_all, tr.t])
             y_all = self.predict(mt, mi_all, t_all)
@@ -177,11 +197,11 @@ class Objective:
         k = p.k[c.mi]
         if self.method == 'ude':
             damping = net.g(s_0[:, 1], e_all[c.mi])
-            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.dt, k, None, p.v_s[c.mi], p.mass,
-                                         c.f_ext, damping=damping)
+            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.stencil(c), k, None, p.v_s[c.mi],
+                                         p.mass, c.f_ext, damping=damping)
         else:
-            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.dt, k, p.c_n[c.mi], p.v_s[c.mi],
-                                         p.mass, c.f_ext)
+            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.stencil(c), k, p.c_n[c.mi],
+                                         p.v_s[c.mi], p.mass, c.f_ext)
         f_scale = k * sc[:, 0]
         res = {'r1': r1 / sc[:, 1], 'r2': r2 / f_scale, 'r3': r3 / sc[:, 1]}
         if update_weights:

@@ -334,13 +334,14 @@ def ude_g_stage(obj: Objective, st: dict, progress: bool, log_every: int) -> dic
     with torch.no_grad():
         mt = obj.material_terms()
         e_all, scale_all = mt[0], mt[1]
-        t3 = torch.cat([c.t - p.dt, c.t, c.t + p.dt])
+        h = p.stencil(c)
+        t3 = torch.cat([c.t - h, c.t, c.t + h])
         y_all = obj.predict(mt, c.mi.repeat(3), t3)
         s_minus, s_0, s_plus = y_all[:n], y_all[n:2 * n], y_all[2 * n:]
         k = p.k[c.mi]
         f_scale = k * scale_all[c.mi, 0]
         # R2 without the damping term: m dv/dt + k delta - F_ext
-        _, r2_rest, _ = lugre_residuals(s_minus, s_0, s_plus, p.dt, k, None, p.v_s[c.mi], p.mass,
+        _, r2_rest, _ = lugre_residuals(s_minus, s_0, s_plus, h, k, None, p.v_s[c.mi], p.mass,
                                         c.f_ext, damping=torch.zeros(n, device=p.device))
         e_rows = e_all[c.mi]
         v = s_0[:, 1]
