@@ -1,14 +1,16 @@
 """Benchmark: per-material accuracy of our one-model-for-all-materials PINN against a
 single-material PINN of the same state net (a DeepXDE-style baseline, implemented here in torch).
 
-The baseline, one model per training material (DeepXDE's usual recipe for one ODE system):
+The baseline (bench.single_material_baseline), one model per training material (DeepXDE's usual
+recipe for one ODE system):
   net      the same state net as ours (config/training.yaml architecture.state and .fourier:
            11 Fourier features of t -> 256-256-96-64-32 swish -> 3, tanh), no material input;
            delta, v scaled by amplitude_factor * max |y_train| of that material, z by z_factor v_s
   data     that material's training rows of the same Dataset as ours (dense: ~350 observations,
            sparse: ~35), MSE / std(target) per channel
   physics  R1, R2, R3 (physics.lugre.lugre_residuals, central differences, true c_n) at every
-           stamp of the material's 10 ms grid (DeepXDE's domain points, here the full grid),
+           stamp of the material's 10 ms grid (DeepXDE's domain points, here the full grid;
+           the rows before ours' loss.physics.onset_until take its onset_dt, off the grid),
            normalised like ours (R1, R3 / v scale, R2 / (k * delta scale)), weighted like ours:
            loss.physics.weight (100) x the paper's converged residual weights RESIDUAL_WEIGHTS
   schedule full-batch Adam (ADAM_LR, ADAM_STEPS), then L-BFGS with a strong-Wolfe line search
@@ -35,110 +37,16 @@ import torch
 from contact_estimator.config import deep_update, load_config, parse_overrides
 from contact_estimator.data.protocol import build_dataset
 from contact_estimator.data.synthetic import synthetic_contact_data
-from contact_estimator.models.networks import FourierTime, mlp, parse_omegas
-from contact_estimator.physics.lugre import lugre_residuals
+from contact_estimator.bench.single_material_baseline import (
+    ADAM_LR, ADAM_STEPS, LBFGS_ITERS, RESIDUAL_WEIGHTS, SEED, _fn_mae_single, _material_rows,
+    train_single)
 from contact_estimator.physics.materials import load_materials
 from contact_estimator.training.config import training_config
 from contact_estimator.training.stages import HISTORY_SIZE, lbfgs_class
 from contact_estimator.training.trainer import train_model
 
-ADAM_LR = 1e-3
-ADAM_STEPS = 10000
-LBFGS_ITERS = 500
-RESIDUAL_WEIGHTS = (1.0, 0.25, 0.35)     # the paper's converged lambda_R1, R2, R3 (Section 2.4)
 NOISE = 0.01
-SEED = 0
 TIME_ALLOWANCE = 2.0    # our time may grow by at most this factor over the reference preset
-
-
-class SingleMaterialPINN(torch.nn.Module):
-    """The state net of one material: Fourier features of t -> (delta, v, z)."""
-
-    def __init__(self, arch: dict, amp, v_s: float):
-        super().__init__()
-        ft, st, out = arch['fourier'], arch['state'], arch.get('output', {})
-        self.time = FourierTime(parse_omegas(ft['omegas']), float(ft['t_scale']))
-        hidden = list(st['hidden'])
-        self.net = mlp([self.time.dim, *hidden, 3], [st['activation']] * len(hidden) + ['tanh'])
-        scale = [float(out.get('amplitude_factor', 2.0)) * float(a) for a in amp]
-        scale.append(float(out.get('z_factor', 1.2)) * float(v_s))
-        self.register_buffer('scale', torch.tensor(scale, dtype=torch.float32))
-
-    def forward(self, t):
-        return self.net(self.time(t)) * self.scale
-
-
-def _material_rows(samples, index):
-    sel = samples.material_index == index
-    return samples.t[sel], samples.y[sel], samples.f_ext[sel]
-
-
-class _Problem:
-    """One material's observations and residual grid as tensors (grid = the collocation rows)."""
-
-    def __init__(self, ds, index, dt):
-        mat = ds.materials[index]
-        t_obs, y_obs, _ = _material_rows(ds.train, index)
-        t_grid, _, f_grid = _material_rows(ds.collocation, index)
-        order = np.argsort(t_grid)
-        t_grid, f_grid = t_grid[order], f_grid[order]
-        stamps = np.concatenate([[t_grid[0] - dt], t_grid, [t_grid[-1] + dt]])
-        self.t = torch.tensor(stamps, dtype=torch.float32)
-        # observation stamps are grid stamps: their index into `stamps`
-        self.obs = torch.tensor(np.searchsorted(stamps, t_obs - 1e-9), dtype=torch.long)
-        if not np.allclose(stamps[self.obs.numpy()], t_obs, atol=1e-7):
-            raise ValueError(f'{mat.name}: observation stamps are not on the 10 ms grid')
-        self.y = torch.tensor(y_obs, dtype=torch.float32)
-        self.y_std = torch.clamp(self.y.std(dim=0, unbiased=False), min=1e-6)
-        self.f = torch.tensor(f_grid, dtype=torch.float32)
-        self.amp = np.maximum(np.abs(y_obs[:, :2]).max(axis=0), 1e-6)
-        self.mat, self.dt, self.mass = mat, dt, float(ds.mass)
-
-
-def _loss(net, pb: _Problem, weight: float):
-    y = net(pb.t)
-    data = (((y[pb.obs] - pb.y) / pb.y_std) ** 2).mean()
-    m = pb.mat
-    r1, r2, r3 = lugre_residuals(y[:-2], y[1:-1], y[2:], pb.dt, m.k, m.c_n, m.v_s, pb.mass, pb.f)
-    sc = net.scale
-    w1, w2, w3 = RESIDUAL_WEIGHTS
-    phys = w1 * ((r1 / sc[1]) ** 2).mean() + w2 * ((r2 / (m.k * sc[0])) ** 2).mean() \
-        + w3 * ((r3 / sc[1]) ** 2).mean()
-    return data + weight * phys
-
-
-def train_single(ds, index: int, arch: dict, adam_steps: int, lbfgs_iters: int, dt: float,
-                 weight: float, seed: int = SEED):
-    """The baseline for material `index` of ds: (net, wall seconds, CPU seconds)."""
-    t0, c0 = time.perf_counter(), time.process_time()
-    torch.manual_seed(seed)
-    pb = _Problem(ds, index, dt)
-    net = SingleMaterialPINN(arch, pb.amp, pb.mat.v_s)
-    opt = torch.optim.Adam(net.parameters(), lr=ADAM_LR)
-    for _ in range(adam_steps):
-        opt.zero_grad(set_to_none=True)
-        loss = _loss(net, pb, weight)
-        loss.backward()
-        opt.step()
-    if lbfgs_iters:
-        lbfgs = torch.optim.LBFGS(net.parameters(), lr=1.0, max_iter=lbfgs_iters,
-                                  history_size=50, line_search_fn='strong_wolfe')
-
-        def closure():
-            lbfgs.zero_grad(set_to_none=True)
-            value = _loss(net, pb, weight)
-            value.backward()
-            return value
-        lbfgs.step(closure)
-    return net.eval(), time.perf_counter() - t0, time.process_time() - c0
-
-
-def _fn_mae_single(net, ds, index):
-    t, _, _ = _material_rows(ds.test, index)
-    truth = ds.test.y_true[ds.test.material_index == index]
-    with torch.no_grad():
-        delta = net(torch.tensor(t, dtype=torch.float32))[:, 0].numpy().astype(np.float64)
-    return float(ds.materials[index].k * np.mean(np.abs(delta - truth[:, 0])))
 
 
 def _fn_mae_ours(model, ds, index):
@@ -169,7 +77,8 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
     steps, iters = (1500, 100) if quick else (ADAM_STEPS, LBFGS_ITERS)
     base = {}
     for i in trained:
-        net, wall, cpu = train_single(ds, i, cfg['architecture'], steps, iters, dt, weight, seed)
+        net, wall, cpu = train_single(ds, i, cfg['architecture'], steps, iters, dt, weight, seed,
+                                      _onset(cfg))
         base[ds.materials[i].name] = {'f_n_mae': round(_fn_mae_single(net, ds, i), 4),
                                       'wall_s': round(wall, 2), 'cpu_s': round(cpu, 2),
                                       'n_observations': int(np.sum(ds.train.material_index == i))}
@@ -191,6 +100,12 @@ def _density(data, dcfg, density, cfg, names, quick, collocations=('paper', 'den
             ours['time_vs_reference_preset'] = round(ours['cpu_s'] / ref['cpu_s'], 3)
             ours['within_time_allowance'] = ours['time_vs_reference_preset'] <= TIME_ALLOWANCE
     return out
+
+
+def _onset(cfg: dict):
+    """(onset_until, onset_dt) of ours' config: the baseline differences like ours."""
+    phys = cfg['loss']['physics']
+    return float(phys.get('onset_until', 0.0)), float(phys.get('onset_dt', phys['dt']))
 
 
 def summarise(out: dict) -> dict:
@@ -268,7 +183,8 @@ def _record(cfg, ref_cfg, names, seeds, quick, overrides) -> dict:
                          'lbfgs_iters': 100 if quick else LBFGS_ITERS,
                          'physics_weight': float(cfg['loss']['physics']['weight']),
                          'residual_weights': list(RESIDUAL_WEIGHTS),
-                         'collocation': 'every grid stamp'}}
+                         'collocation': 'every grid stamp',
+                         'onset_until_dt': list(_onset(cfg))}}
 
 
 def run(quick: bool = False, materials=None, densities=('dense', 'sparse'),
