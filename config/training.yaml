@@ -80,8 +80,10 @@ loss:
     # the central-difference step at the contact's onset: the collocation rows with t < onset_until
     # [s] take onset_dt instead of dt (0 = off: dt everywhere, the paper's scheme). At dt = 10 ms the
     # onset's ringing (sqrt(k/m) up to 122 rad/s: omega dt ~ 1.2) is not resolved: on the ground
-    # truth itself the normalised R1 of the first 50 ms is 1e2-1e3x its RMS after 0.5 s, so the
-    # residuals pull the first stamps away from the truth (README, bench single_material)
+    # truth itself R1 at t = 10 ms is 1.3e2-3.3e3x its RMS after 0.5 s (material_1 to 5),
+    # so the residuals pull the first stamps away from the truth. R1 and R2 of the truth fall to
+    # within 10x their RMS after 1 s by t = 0.19 s on every material: 0.2 with onset_dt 0.001 is the
+    # setting of bench single_material's onset runs (README)
     onset_until: 0.0
     onset_dt: 0.001
     adaptive:
