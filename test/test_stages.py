@@ -1,4 +1,5 @@
-"""training.stages: the early-stopping rule, the physics-weight warm-up, the device argument."""
+"""training.stages: the early-stopping rule, the physics-weight warm-up, the device argument, the
+stage-2 collocation curriculum, the UDE g stage's onset stencil."""
 import pytest
 import torch
 
@@ -110,3 +111,41 @@ def test_stage2_collocation_curriculum(small):
     assert per_eval(curriculum) == per_eval(dense) > 3 * per_eval(paper)
     with pytest.raises(ValueError, match='schedule.stage2.collocation'):
         run('dense', 'everywhere')
+
+
+def test_ude_g_stage_takes_the_onset_step(small, monkeypatch):
+    """The UDE's g_theta stage differences R2 with the onset stencil (loss.physics.onset_until /
+    onset_dt) as the objective does: the net is evaluated at t -/+ h with h = onset_dt on the
+    rows before onset_until and dt after, and R2 is differenced with that h (the real functions,
+    wrapped to record their arguments; lugre_residuals' per-row step is tested against a hand
+    oracle in test_lugre_residuals). The untrained net is too smooth for the loss itself to
+    tell 2 ms from 10 ms."""
+    from contact_estimator.models.networks import ContactNet
+    from contact_estimator.training import stages
+    from contact_estimator.training.objective import Objective, Problem
+    data, dcfg = small
+    ds = build_dataset(data, 'dense', 0.01, 'interp', seed=0, dataset_cfg=dcfg)
+    seen = {}
+    real_residuals = stages.lugre_residuals
+
+    def residuals(*args, **kw):
+        seen['dt'] = args[3]
+        return real_residuals(*args, **kw)
+    monkeypatch.setattr(stages, 'lugre_residuals', residuals)
+    for until, want in ((0.1, 0.002), (0.0, 0.01)):
+        cfg = training_config('quick', overrides={'loss': {'physics': {'onset_until': until,
+                                                                       'onset_dt': 0.002}}})
+        prob = Problem(ds, 'ude', cfg, 'dense')
+        obj = Objective(ContactNet(cfg['architecture'], ude=True), prob, 'ude', cfg)
+        real_predict = obj.predict
+
+        def predict(mt, mi, t, real_predict=real_predict):
+            seen['t'] = t.clone()
+            return real_predict(mt, mi, t)
+        obj.predict = predict
+        stages.ude_g_stage(obj, {'epochs': 1, 'lr': 1e-3}, False, 1)
+        c = prob.coll
+        h = torch.where(c.t < until, want, 0.01)
+        assert int((h == 0.002).sum()) == (10 * len(set(c.mi.tolist())) if until else 0)
+        assert torch.equal(seen['t'], torch.cat([c.t - h, c.t, c.t + h]))
+        assert torch.equal(torch.as_tensor(seen['dt']).expand_as(h), h)
