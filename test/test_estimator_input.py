@@ -123,7 +123,11 @@ def test_fuzz_estimator_callback_never_raises(inprocess_estimator):
     vals = node.diagnostics_values()
     for name in STATE:
         assert math.isfinite(vals[f'state_rms_error_{name}']), vals
-    assert node.stats.estimated > 1000 and node.stats.counts['out_of_range'] > 100, node.stats.counts
+    # both paths exercised in bulk. The draws are random per run: over 30 runs of this generator
+    # (the rules above as the classifier) 'estimated' took 1049-1247 of the 11,000 messages (mean
+    # 1146, sd 50) and out_of_range >= 1705, and one suite run saw 991; the bars sit well below
+    # (a bar at 1000 failed there without a defect)
+    assert node.stats.estimated > 500 and node.stats.counts['out_of_range'] > 100, node.stats.counts
 
 
 def test_regression_position_1_5e154_is_dropped_not_fatal(inprocess_estimator):
