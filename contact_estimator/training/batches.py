@@ -66,7 +66,7 @@ class StencilPlan:
     def build(cls, coll: 'Rows', train: Optional['Rows'], dt: float,
               quantum: float = TIME_QUANTUM, onset=None) -> Optional['StencilPlan']:
         """onset: (mask of the collocation rows, their step) for rows whose step is not dt
-        (Problem.stencil: loss.physics.onset_until); None: dt for every row."""
+        (Problem.onset: loss.physics.onset_until); None: dt for every row."""
         steps = [dt] if onset is None else [dt, onset[1]]
         dticks = [s / quantum for s in steps]
         if coll.tick is None or (train is not None and train.tick is None) \

@@ -86,12 +86,17 @@ class Problem:
                              f'dt {self.dt}, onset_dt {self.onset_dt}, onset_until {self.onset_until}')
         self.mass = float(dataset.mass)      # the data's own mass (ContactData.mass)
 
+    def onset(self, rows: Rows):
+        """(mask of the rows before loss.physics.onset_until, onset_dt); None when it is 0 (off)."""
+        if self.onset_until <= 0:
+            return None
+        return rows.t < self.onset_until, self.onset_dt
+
     def stencil(self, rows: Rows):
         """The central-difference step of each collocation row: dt (a float) when
         loss.physics.onset_until is 0, else a tensor with onset_dt at the rows before it."""
-        if self.onset_until <= 0:
-            return self.dt
-        return torch.where(rows.t < self.onset_until, self.onset_dt, self.dt)
+        onset = self.onset(rows)
+        return self.dt if onset is None else torch.where(onset[0], onset[1], self.dt)
 
 
 # ---------------------------------------------------------------------------------- losses
@@ -132,16 +137,10 @@ class Objective:
         if full:
             if self._full_plan is None:
                 self._full_plan = [StencilPlan.build(c, None if self.p.coll_is_train else tr,
-                                                      self.p.dt, onset=self._onset(c))]
+                                                      self.p.dt, onset=self.p.onset(c))]
             return self._full_plan[0]
         return StencilPlan.build(c, None if self.p.coll_is_train else tr, self.p.dt,
-                                 onset=self._onset(c))
-
-    def _onset(self, c: Rows):
-        """(mask of the rows before onset_until, onset_dt) for StencilPlan.build; None: off."""
-        if self.p.onset_until <= 0:
-            return None
-        return c.t < self.p.onset_until, self.p.onset_dt
+                                 onset=self.p.onset(c))
 
     def contrastive(self, e_all):
         e = e_all[self.p.train_mats]
@@ -180,12 +179,12 @@ class Objective:
             out['total'] = out['data'] + self.con_weight * out['contrastive']
             return out
         n = len(c)
+        h = p.stencil(c)                    # the central-difference step (per row at the onset)
         plan = self.plan(tr, c, full=batch is None)
         if plan is not None:
             y_all = self.predict(mt, plan.mi, plan.t)[plan.index]
         else:
             mi_all = c.mi.repeat(3)
-            h = p.stencil(c)
             t_all = torch.cat([c.t - h, c.t, c.t + h])
             if not p.coll_is_train:
                 mi_all, t_all = torch.cat([mi_all, tr.mi]), torch.cat([t_all, tr.t])
@@ -197,11 +196,11 @@ class Objective:
         k = p.k[c.mi]
         if self.method == 'ude':
             damping = net.g(s_0[:, 1], e_all[c.mi])
-            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.stencil(c), k, None, p.v_s[c.mi],
-                                         p.mass, c.f_ext, damping=damping)
+            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, h, k, None, p.v_s[c.mi], p.mass,
+                                         c.f_ext, damping=damping)
         else:
-            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, p.stencil(c), k, p.c_n[c.mi],
-                                         p.v_s[c.mi], p.mass, c.f_ext)
+            r1, r2, r3 = lugre_residuals(s_minus, s_0, s_plus, h, k, p.c_n[c.mi], p.v_s[c.mi],
+                                         p.mass, c.f_ext)
         f_scale = k * sc[:, 0]
         res = {'r1': r1 / sc[:, 1], 'r2': r2 / f_scale, 'r3': r3 / sc[:, 1]}
         if update_weights:
